@@ -39,14 +39,29 @@ for k in keys:
     print(f"| {r['case']} | {r['dim']} | {r['particles']:,} | {r['steps']} | {r['threads']} | {r['particle_steps_per_s']/1e6:.3f} M | "
           f"{lo/1e6:.2f}-{hi/1e6:.2f} M | {r['bytes_per_particle']:.0f} | {r['neighbors_per_particle']:.0f} | {r['candidates_per_particle']:.0f} | "
           f"{100*s['neighbor']:.1f}% | {100*s['pairs']:.1f}% | {100*s['integration']:.1f}% | {100*s['output']:.1f}% |")
-print("\n| case | particles | 1 thread | 2 threads | speed-up | rate / rate at the smallest size (2 threads) |")
-print("|---|---|---|---|---|---|")
+print("\n| case | particles | 1 thread | 2 threads | speed-up | rate / rate at the smallest size (2 threads) | "
+      "neighbours per particle | pair interactions/s (2 threads) | interactions/s / at the smallest size |")
+print("|---|---|---|---|---|---|---|---|---|")
+spread = {}
 for dim in (3, 2):
     sizes = sorted({k[1] for k in runs if k[0] == dim})
-    base = None
+    base = ibase = None
+    rates, irates = [], []
     for p in sizes:
-        r2 = median_run(runs[(dim, p, 2)])[0]['particle_steps_per_s']
+        m2 = median_run(runs[(dim, p, 2)])[0]
+        r2 = m2['particle_steps_per_s']
         r1 = median_run(runs[(dim, p, 1)])[0]['particle_steps_per_s']
+        nb = m2['neighbors_per_particle']
+        i2 = r2 * nb  # pair interactions per second: the work the pair pass does
         base = base or r2
-        print(f"| {dim}-D dam break | {p:,} | {r1/1e6:.3f} M | {r2/1e6:.3f} M | {r2/r1:.2f}x | {r2/base:.2f} |")
+        ibase = ibase or i2
+        rates.append(r2)
+        irates.append(i2)
+        print(f"| {dim}-D dam break | {p:,} | {r1/1e6:.3f} M | {r2/1e6:.3f} M | {r2/r1:.2f}x | {r2/base:.2f} | "
+              f"{nb:.0f} | {i2/1e6:.0f} M | {i2/ibase:.2f} |")
+    spread[dim] = (max(rates) / min(rates) - 1, max(irates) / min(irates) - 1)
+print()
+for dim, (sr, si) in spread.items():
+    print(f"{dim}-D, 2 threads: the fastest size's particle-steps/s is {100*sr:.0f}% above the slowest's; "
+          f"its pair interactions/s {100*si:.0f}% above.")
 PY

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The ISPH dam-break experiment of docs/formulations.md ("Known limitation: ISPH on the dam break"):
+# the Lobovsky case of validation/cases at H/dp = 30 with the ISPH keys of the validation report
+# (laminar viscosity, no density diffusion, Lind shifting, the ISPH default CFL), once with each
+# PPE Laplacian, and per frame the front position, the largest speed and the pressure range of the
+# fluid, and the number of fluid particles below the floor. Usage: scripts/isph-dam-break.sh [threads]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+threads=${1:-2}
+bin=$PWD/build/release/bin/seiche
+out=$(mktemp -d)
+for lap in consistent morris; do
+  /usr/bin/python3 - "$out/$lap.toml" "$lap" <<'PY'
+import re, sys
+t = open('validation/cases/dam_break_lobovsky_2d.toml').read()
+t = t.replace('[sph]\n', '[sph]\nscheme = "isph"\n', 1)
+t = re.sub(r'\ndp = [0-9.e-]+', '\ndp = 0.01', t, count=1)            # H/dp = 30
+t = re.sub(r'density_diffusion = "[a-z_]+"', 'density_diffusion = "none"', t)
+t = re.sub(r'\n(delta|alpha|integrator|cfl) = [^\n]*', '', t)
+t = t.replace('viscosity = "artificial"', 'viscosity = "laminar"')
+t = t.replace('frame_interval = 0.02', 'frame_interval = 0.01')
+t += f'\n[isph]\nlaplacian = "{sys.argv[2]}"\n\n[shifting]\nmodel = "lind"\n'
+open(sys.argv[1], 'w').write(t)
+PY
+  echo "== isph.laplacian = \"$lap\""
+  "$bin" run "$out/$lap.toml" -o "$out/$lap" --threads "$threads" > "$out/$lap.log" 2>&1 || true
+  grep -E "^error" "$out/$lap.log" | cut -c1-160 || echo "reached the end time"
+  /usr/bin/python3 - "$out/$lap" <<'PY'
+import glob, sys, meshio, numpy as np
+print(" t (s)    t*    front (m)  max |u| (m/s)  p min..max (Pa)  below floor")
+for f in sorted(glob.glob(sys.argv[1] + '/frames/*.vtu'))[::4]:
+    m = meshio.read(f); d = m.point_data; fl = d['kind'].ravel() == 0
+    x = m.points[fl]; p = d['pressure'].ravel()[fl]; v = np.linalg.norm(d['velocity'][fl], axis=1)
+    t = 0.01 * int(f[-10:-4])
+    print(f"{t:6.2f} {t * (9.81 / 0.3) ** 0.5:6.2f} {x[:, 0].max():9.3f} {v.max():10.2f}   {p.min():8.0f}..{p.max():<8.0f} {int((x[:, 1] < 0).sum()):6d}")
+PY
+done
+rm -rf "$out"
