@@ -86,6 +86,9 @@ TEST(FormulationParse, DefaultsOfEachScheme) {
 
   const CaseSpec e = read_case_text(with("scheme = \"isph\"", "[free_surface]\ncriterion = \"eigenvalue\"\n"), "e.toml");
   EXPECT_EQ(e.free_surface_criterion, FreeSurfaceCriterion::Eigenvalue);
+  const CaseSpec mr = read_case_text(with("scheme = \"isph\"", "[free_surface]\ncriterion = \"marrone\"\n"), "m.toml");
+  EXPECT_EQ(mr.free_surface_criterion, FreeSurfaceCriterion::Marrone);
+  EXPECT_NEAR(mr.free_surface_threshold, 0.75, 1e-12);
   EXPECT_DOUBLE_EQ(e.free_surface_threshold, 0.75);  // the criterion's own default
 
   const CaseSpec s = read_case_text(with("", "[shifting]\nmodel = \"lind\"\ncoefficient = 3.0\n"), "s.toml");

@@ -1,5 +1,5 @@
 // Free-surface detection (boundaries/free_surface.hpp): on a 2-D lattice block with a floor of
-// wall particles, both criteria flag the top row (and the columns of open sides) and nothing
+// wall particles, the three criteria flag the top row (and the columns of open sides) and nothing
 // else: not the interior, not the row next to the wall (walls count as volume), not the row
 // under the top one. The indicators take the values quoted in physics/free_surface.hpp.
 #include <gtest/gtest.h>
@@ -109,6 +109,62 @@ TEST(FreeSurface, EigenvalueFlagsTheTopRowOnly) {
 }
 TEST(FreeSurface, EigenvalueFlagsTheTopRowAndOpenSides) {
   EXPECT_EQ(wrong_flags(false, FreeSurfaceCriterion::Eigenvalue), 0);
+}
+
+TEST(FreeSurface, MarroneFlagsTheTopRowOnly) {
+  EXPECT_EQ(wrong_flags(true, FreeSurfaceCriterion::Marrone), 0);
+}
+TEST(FreeSurface, MarroneFlagsTheTopRowAndOpenSides) {
+  EXPECT_EQ(wrong_flags(false, FreeSurfaceCriterion::Marrone), 0);
+}
+
+// A sheet one or two particles thick on the floor (the tip of a surge): its top row is at the
+// surface although the floor fills much of its support; its lambda (0.50) lies between Marrone's
+// bounds, and the scan region, which finds nothing above the sheet, flags every top particle
+// and none below.
+TEST(FreeSurface, MarroneFlagsASheetOnTheFloor) {
+  for (int rows : {1, 2}) {
+    auto b = make_block(kNx, rows, kDp, kSupport, 3, true);
+    FreeSurfaceSettings s;
+    s.criterion = FreeSurfaceCriterion::Marrone;
+    s.threshold = default_free_surface_threshold(s.criterion, 2);
+    std::vector<std::uint8_t> flags;
+    detect_free_surface(b.cells, b.ps, KernelKind::WendlandC2, real(kH), s, flags);
+    std::vector<real> lambda;
+    free_surface_indicator(b.cells, b.ps, KernelKind::WendlandC2, real(kH), FreeSurfaceCriterion::Eigenvalue, lambda);
+    int top = 0, flagged_top = 0, flagged_other = 0;
+    double lmin = 1e30, lmax = -1e30;
+    for (std::size_t i = 0; i < b.ps.size(); ++i) {
+      const bool is_top = b.ps.is_fluid(i) && b.row(i) == rows - 1;
+      top += is_top;
+      (is_top ? flagged_top : flagged_other) += flags[i];
+      if (is_top) {
+        lmin = std::min(lmin, double(lambda[i]));
+        lmax = std::max(lmax, double(lambda[i]));
+      }
+    }
+    std::printf("sheet of %d row(s): lambda of the top row %.4f..%.4f\n", rows, lmin, lmax);
+    EXPECT_EQ(top, kNx);
+    EXPECT_EQ(flagged_top, kNx) << rows << " row(s)";
+    EXPECT_EQ(flagged_other, 0) << rows << " row(s)";
+  }
+}
+
+TEST(FreeSurface, MarroneScanRegion) {
+  const Vec<2> n{real(0), real(1)};
+  const real h = 1;
+  const auto in = [&](double x, double y) { return in_marrone_scan_region<2>(Vec<2>{real(x), real(y)}, n, h); };
+  EXPECT_TRUE(in(0, 1));       // on the normal, at T
+  EXPECT_TRUE(in(0.3, 0.5));   // inside the cone: 0.3 + |0.5 - 1| < 1
+  EXPECT_FALSE(in(0.9, 0.5));  // outside it: 0.9 + 0.5 > 1
+  EXPECT_FALSE(in(0, -1));     // behind the particle
+  EXPECT_FALSE(in(1, 0));      // beside it, along the surface
+  EXPECT_TRUE(in(0, 1.8));     // beyond sqrt(2) h: within h of T
+  EXPECT_FALSE(in(1.2, 1.2));  // beyond sqrt(2) h: |x - T| = 1.22 h
+  // The region turns with the normal.
+  const Vec<2> m{real(std::sqrt(0.5)), real(std::sqrt(0.5))};
+  EXPECT_TRUE(in_marrone_scan_region<2>(Vec<2>{real(0.7), real(0.7)}, m, h));
+  EXPECT_FALSE(in_marrone_scan_region<2>(Vec<2>{real(-0.2), real(1)}, m, h));  // 0.849 + |0.566 - 1| = 1.28
 }
 
 TEST(FreeSurface, WallsAreNeverFlaggedAndFluidAloneFlagsEveryEdge) {

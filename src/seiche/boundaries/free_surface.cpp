@@ -5,6 +5,7 @@
 #include "seiche/neighbors/neighbor_loop.hpp"
 #include "seiche/physics/free_surface.hpp"
 #include "seiche/physics/operators.hpp"
+#include "seiche/physics/shifting.hpp"
 
 namespace seiche {
 
@@ -32,9 +33,52 @@ void free_surface_indicator(const CellList<D>& cells, const ParticleSet<D>& ps, 
   });
 }
 
+namespace {
+
+// Marrone et al. (2010): lambda, then the scan region along the normal where lambda is between
+// the bounds (the upper one is the threshold).
+template <int D>
+void marrone_flags(const CellList<D>& cells, const ParticleSet<D>& ps, KernelKind kernel, real h, real upper,
+                   std::vector<std::uint8_t>& flags) {
+  flags.assign(ps.size(), 0);
+  with_kernel<D>(kernel, h, [&](const auto& kern) {
+    const real support = kernel_support_factor(kernel) * h, support2 = support * support;
+    const Vec<D>* pos = ps.pos.data();
+    for_each_particle(cells, [&](std::uint32_t a, const NeighborRange<D>* R, int nr) {
+      if (!ps.is_fluid(a)) return;
+      Mat<D> M = Mat<D>::zero();
+      Vec<D> sum_gW = Vec<D>::zero();
+      for_each_neighbor<D>(pos[a], R, nr, pos, support2, [&](std::uint32_t b, const Vec<D>& dx, real r2) {
+        const real V = ps.mass[b] / ps.rho[b];
+        const Vec<D> gW = dx * kern.F(std::sqrt(r2));
+        correction_matrix_add<D>(M, dx, gW, V);
+        sum_gW += gW * V;
+      });
+      const real lambda = smallest_eigenvalue<D>(M);
+      if (lambda > upper) return;
+      if (lambda <= marrone_lambda_surface) {
+        flags[a] = 1;
+        return;
+      }
+      const Vec<D> n = surface_normal<D>(correction_matrix_inverse<D>(M), sum_gW);
+      bool blocked = false;
+      for_each_neighbor<D>(pos[a], R, nr, pos, support2, [&](std::uint32_t b, const Vec<D>& dx, real) {
+        if (b != a && !blocked) blocked = in_marrone_scan_region<D>(dx * real(-1), n, h);
+      });
+      flags[a] = blocked ? 0 : 1;
+    });
+  });
+}
+
+}  // namespace
+
 template <int D>
 void detect_free_surface(const CellList<D>& cells, const ParticleSet<D>& ps, KernelKind kernel, real h,
                          const FreeSurfaceSettings& s, std::vector<std::uint8_t>& flags) {
+  if (s.criterion == FreeSurfaceCriterion::Marrone) {
+    marrone_flags(cells, ps, kernel, h, s.threshold, flags);
+    return;
+  }
   std::vector<real> ind;
   free_surface_indicator(cells, ps, kernel, h, s.criterion, ind);
   const std::size_t n = ps.size();

@@ -12,17 +12,17 @@
 
 namespace seiche {
 
-enum class FreeSurfaceCriterion { Divergence, Eigenvalue };
+enum class FreeSurfaceCriterion { Divergence, Eigenvalue, Marrone };
 
 struct FreeSurfaceSettings {
   FreeSurfaceCriterion criterion = FreeSurfaceCriterion::Divergence;
-  real threshold = real(1.5);  // divergence: 1.5 in 2-D, 2.4 in 3-D; eigenvalue: 0.75
+  real threshold = real(1.5);  // divergence: 1.5 in 2-D, 2.4 in 3-D; eigenvalue: 0.75; marrone: 0.75 (the upper bound)
 };
 
 // The default threshold of a criterion: about halfway between a lattice's top layer and the
 // layer below it at h = 1.5 dp (div r: 1.24 | 1.82 in 2-D, 2.0 | 2.83 in 3-D; lambda: 0.5 | 0.85).
 inline real default_free_surface_threshold(FreeSurfaceCriterion c, int dim) {
-  if (c == FreeSurfaceCriterion::Eigenvalue) return real(0.75);
+  if (c == FreeSurfaceCriterion::Eigenvalue || c == FreeSurfaceCriterion::Marrone) return real(0.75);
   return dim == 2 ? real(1.5) : real(2.4);
 }
 
@@ -31,7 +31,8 @@ template <int D>
 void detect_free_surface(const CellList<D>& cells, const ParticleSet<D>& ps, KernelKind kernel, real h,
                          const FreeSurfaceSettings& s, std::vector<std::uint8_t>& flags);
 
-// The indicator itself (div r or lambda_min) of every particle, for tests and output.
+// The indicator itself (div r, or lambda_min for both eigenvalue criteria) of every particle,
+// for tests and output.
 template <int D>
 void free_surface_indicator(const CellList<D>& cells, const ParticleSet<D>& ps, KernelKind kernel, real h,
                             FreeSurfaceCriterion c, std::vector<real>& out);

@@ -497,7 +497,9 @@ void read_formulation(Reader& r, CaseSpec& c) {
   if (isph || c.shifting == ShiftingModel::Lind) {
     c.free_surface_criterion = pick<FreeSurfaceCriterion>(
         r, "free_surface.criterion", "divergence",
-        {{"divergence", FreeSurfaceCriterion::Divergence}, {"eigenvalue", FreeSurfaceCriterion::Eigenvalue}});
+        {{"divergence", FreeSurfaceCriterion::Divergence},
+         {"eigenvalue", FreeSurfaceCriterion::Eigenvalue},
+         {"marrone", FreeSurfaceCriterion::Marrone}});
     c.free_surface_threshold =
         r.real_or("free_surface.threshold", double(default_free_surface_threshold(c.free_surface_criterion, c.dim)));
   } else {

@@ -131,9 +131,11 @@ std::vector<KeySpec> make_schema() {
   s.push_back(choices(key("free_surface.criterion", VT::String, "divergence", "",
                           "How ISPH and shifting find free-surface particles: `divergence` (div r below the threshold, Lind et al. 2012) "
                           "or `eigenvalue` (smallest eigenvalue of the renormalisation matrix below the threshold, Doring 2005; "
-                          "the first step of Marrone et al. 2010)."),
-                      {"divergence", "eigenvalue"}));
-  s.push_back(positive(key("free_surface.threshold", VT::Real, "1.5 (2-D) or 2.4 (3-D) for `divergence`, 0.75 for `eigenvalue`", "-",
+                          "the first step of Marrone et al. 2010) or `marrone` (Marrone et al. 2010 in full: the eigenvalue, and "
+                          "between 0.2 and the threshold a scan of the region along the surface normal for neighbours, walls "
+                          "included)."),
+                      {"divergence", "eigenvalue", "marrone"}));
+  s.push_back(positive(key("free_surface.threshold", VT::Real, "1.5 (2-D) or 2.4 (3-D) for `divergence`, 0.75 for `eigenvalue` and `marrone`", "-",
                            "A fluid particle is at the free surface where its indicator is below this (inside the fluid div r = D, lambda = 1; "
                            "on a lattice's top layer at h = 1.5 dp about 1.24 (2-D) or 2.0 (3-D), and 0.5).")));
   // [shifting]

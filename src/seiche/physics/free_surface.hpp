@@ -6,7 +6,13 @@
 //    D inside the fluid, about 1.2 (2-D) or 2.0 (3-D) on a lattice's top layer at h = 1.5 dp;
 //  - smallest eigenvalue of B_a^-1 = sum_b V_b (x_b - x_a) (x) grad_a W_ab, the renormalisation
 //    matrix of operators.hpp (Doring 2005; the first step of Marrone et al. 2010, Comput.
-//    Methods Appl. Mech. Eng. 199:1527): 1 inside, about 0.5 on the top layer.
+//    Methods Appl. Mech. Eng. 199:1527): 1 inside, about 0.5 on the top layer;
+//  - Marrone et al. (2010) in full: lambda <= 0.2 is surface, lambda > 0.75 inside, and between
+//    them a particle is at the surface when no neighbour (fluid or wall) lies in the scan region
+//    on the side of its normal n = -L sum_b V_b grad_a W_ab / |...| (L = B_a, shifting.hpp):
+//    the umbrella of `in_marrone_scan_region`. A particle whose support is cut both by a wall
+//    and by the surface (the tip of a surge on the floor) is found by the scan although the
+//    wall fills its eigenvalue.
 
 #include <cmath>
 
@@ -46,5 +52,26 @@ SEICHE_HD inline real smallest_eigenvalue(const Mat<D>& M) {
     return static_cast<real>(q + 2 * p * std::cos(phi + 2.0943951023931957));  // the smallest root
   }
 }
+
+// Marrone et al. (2010), eq. 14: does neighbour b, at r_ba = x_b - x_a, lie in the scan region of
+// a particle a with unit normal n and smoothing length h? With T = x_a + h n, the region is
+// the disc |x_b - T| < h beyond sqrt(2) h from a, and nearer a the cone
+// |r_ba - (n . r_ba) n| + |n . (x_b - T)| < h.
+template <int D>
+SEICHE_HD inline bool in_marrone_scan_region(const Vec<D>& r_ba, const Vec<D>& n, real h) {
+  const real along = dot(r_ba, n);
+  const real r2 = norm2(r_ba);
+  if (r2 >= 2 * h * h) {
+    const real dT2 = r2 - 2 * h * along + h * h;  // |r_ba - h n|^2
+    return dT2 < h * h;
+  }
+  const real tangential = std::sqrt(std::fmax(r2 - along * along, real(0)));
+  return tangential + std::fabs(along - h) < h;
+}
+
+// The bounds of Marrone et al. (2010) on lambda: at or below the lower a particle is at the
+// surface without a scan (a splash), above the upper it is inside.
+constexpr real marrone_lambda_surface = real(0.2);
+constexpr real marrone_lambda_inside = real(0.75);
 
 }  // namespace seiche

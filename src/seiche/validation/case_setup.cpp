@@ -104,17 +104,28 @@ std::string formulation_text(const CaseSpec& c) {
     return "?";
   };
   const bool isph = c.scheme == SchemeKind::Isph;
+  const auto free_surface_rule = [](FreeSurfaceCriterion k, double threshold) -> std::string {
+    switch (k) {
+      case FreeSurfaceCriterion::Divergence: return fmt::format("div r < {:.3g}", threshold);
+      case FreeSurfaceCriterion::Eigenvalue:
+        return fmt::format("the smallest eigenvalue of the renormalisation matrix < {:.3g}", threshold);
+      case FreeSurfaceCriterion::Marrone:
+        return fmt::format("Marrone et al. (2010): the smallest eigenvalue of the renormalisation matrix < {:.3g} and "
+                           "no neighbour in the scan region along the normal",
+                           threshold);
+    }
+    return {};
+  };
   std::string s;
   if (isph) {
     s = fmt::format("ISPH, projection method (seed eqs. 22-23), pressure Poisson equation with the {} Laplacian, {} "
-                    "with {} preconditioner, tolerance {:.3g}; free surface (p = 0) where {} < {:.3g}; time step of Violeau "
+                    "with {} preconditioner, tolerance {:.3g}; free surface (p = 0) where {}; time step of Violeau "
                     "& Leroy (2015)",
                     c.ppe_laplacian == PpeLaplacian::Consistent ? "consistent (renormalised)" : "Morris",
                     c.pressure_solver.solver == LinearSolverKind::BiCGSTAB ? "BiCGSTAB" : "GMRES",
                     c.pressure_solver.preconditioner == PreconditionerKind::IncompleteLU ? "an incomplete-LU" : "a Jacobi",
                     c.pressure_solver.tolerance,
-                    c.free_surface_criterion == FreeSurfaceCriterion::Divergence ? "div r" : "the smallest eigenvalue of the renormalisation matrix",
-                    c.free_surface_threshold);
+                    free_surface_rule(c.free_surface_criterion, c.free_surface_threshold));
   } else {
     s = c.scheme == SchemeKind::Riemann
             ? fmt::format("Riemann SPH ({}; seed eqs. 20-21)", c.riemann_solver == RiemannSolverKind::ZhangLimited
