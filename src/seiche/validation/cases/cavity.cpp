@@ -107,7 +107,22 @@ void run_re(const Context& ctx, CaseReport& rep, int re, const Formulation& fm) 
   std::vector<Level> levels;
   for (int n : ns) {
     ctx.note(rep.name, fmt::format("{}Re = {}: L/dp = {} ...", who, re, n));
-    res.push_back(run_level(ctx, file, n, g, fm.overrides));
+    try {
+      res.push_back(run_level(ctx, file, n, g, fm.overrides));
+    } catch (const std::exception& e) {  // a formulation that does not hold on this case: the others go on
+      if (fm.primary()) throw;
+      ctx.note(rep.name, fmt::format("{}Re = {}: L/dp = {}: {}", who, re, n, e.what()));
+      std::string done;
+      for (const Level& l : levels)
+        done += fmt::format("{}{}: largest deviation {} of U", done.empty() ? "" : "; ", l.label, fmt_pct(l.err.linf));
+      rep.text(fmt::format("### {}Re = {}\n\nThe run at L/dp = {} stopped: {}\n\n{}\n", who, re, n, e.what(),
+                           done.empty() ? std::string("No level completed.") : "Levels completed before it: " + done + "."));
+      if (re == 100)
+        rep.threshold(who + "Re = 100: largest centreline deviation from Ghia et al., finest level", "< 3 % of U",
+                      fmt::format("the run at L/dp = {} stopped", n), false,
+                      "see the text of this section and docs/formulations.md");
+      return;
+    }
     levels.push_back(res.back().level);
     ctx.note(rep.name, fmt::format("{}Re = {}: L/dp = {}: Linf {:.3g} % of U, {:.1f} s", who, re, n, 100 * levels.back().err.linf,
                                    levels.back().wall_seconds));
