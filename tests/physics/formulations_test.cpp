@@ -224,18 +224,20 @@ TEST(Formulations, IsphSolverFailureHintNamesOnlySettingsNotInUse) {
 namespace {
 
 // The lid-driven cavity of the validation as ISPH with the validation's keys (Lind shifting;
-// without it the consistent Laplacian at the corners fails at step 11 at L/dp = 50), at L/dp = n:
+// without it the consistent Laplacian at the corners fails at step 11 at L/dp = 50; Wendland C2 at
+// h = 1.5 dp, its lid 3 dp thick), at L/dp = n:
 // a closed box, no free surface, so each step's pressure is fixed by pinning one particle. Runs
 // `steps` steps and checks that each solve converges with one group pinned.
 void check_cavity_pinned(int n, int steps) {
   const std::string dp = n == 50 ? "0.02" : "0.01", lid = n == 50 ? "0.06" : "0.03";
   Edits e = {{"density_diffusion = \"molteni\"", "density_diffusion = \"none\"\nscheme = \"isph\""},
              {"delta = 0.1", ""},
-             {"[walls]", "[shifting]\nmodel = \"lind\"\n\n[walls]"}};
-  if (n != 50)
-    e.insert(e.end(), {{"dp = 0.02", "dp = " + dp},
-                       {"min = [-0.06, 1.0]", "min = [-" + lid + ", 1.0]"},
-                       {"max = [1.06, 1.06]", "max = [1.03, 1.03]"}});
+             {"kernel = \"wendland_c4\"", "kernel = \"wendland_c2\""},
+             {"h_over_dp = 2.0", "h_over_dp = 1.5"},
+             {"[walls]", "[shifting]\nmodel = \"lind\"\n\n[walls]"},
+             {"dp = 0.02", "dp = " + dp},
+             {"min = [-0.08, 1.0]", "min = [-" + lid + ", 1.0]"},
+             {"max = [1.08, 1.08]", "max = [1." + lid.substr(2) + ", 1." + lid.substr(2) + "]"}};
   const CaseSpec c = edited_case(source("validation/cases/cavity_re100.toml"), e);
   ASSERT_EQ(c.scheme, SchemeKind::Isph);
   RunOptions opt;

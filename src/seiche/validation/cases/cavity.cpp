@@ -33,11 +33,16 @@ struct CavityRun {
 };
 
 CavityRun run_level(const Context& ctx, const std::string& file, int n, const Ghia& g, std::vector<Override> ov = {}) {
-  const double dp = L / n, lid = 3 * dp;
+  const double dp = L / n;
   ov.push_back({"sph.dp", dp});
+  if (ctx.quick) ov.push_back({"case.end_time", 5.0});  // quick runs: 5 L/U
+  // The lid as thick as the walls' shell (the kernel support in lattice layers, 3 at h = 1.5 dp
+  // with Wendland C2, 4 at 2 dp) and over the side walls' shell, so that no fluid particle near it
+  // sees a truncated wall.
+  const CaseSpec first = load_case(ctx.case_file(file), ov);
+  const double lid = dp * std::ceil(kernel_support_factor(first.kernel) * first.h / dp - 1e-9);
   ov.push_back({"geometry[1].min", std::vector<double>{-lid, L}});
   ov.push_back({"geometry[1].max", std::vector<double>{L + lid, L + lid}});
-  if (ctx.quick) ov.push_back({"case.end_time", 5.0});  // quick runs: 5 L/U
   const CaseSpec spec = load_case(ctx.case_file(file), ov);
   Stopwatch sw;
   Simulation<2> sim(spec, run_options(ctx));
@@ -88,6 +93,12 @@ CavityRun run_level(const Context& ctx, const std::string& file, int n, const Gh
 void run_re(const Context& ctx, CaseReport& rep, int re, const Formulation& fm) {
   const std::string who = fm.primary() ? "" : fm.name + ", ";
   const std::string file = fmt::format("cavity_re{}.toml", re);
+  // The formulation's keys; ISPH keeps Wendland C2 at h = 1.5 dp in place of the Re = 100 case
+  // file's Wendland C4 at 2 dp: it reached 1.82 % at L/dp = 50 with them, and a wider kernel makes
+  // its L/dp = 100 solve (about an hour on 2 cores) denser still. The C4 runs are tried below.
+  std::vector<Override> ov_fm = fm.overrides;
+  if (fm.key == "isph" && re == 100)
+    ov_fm.insert(ov_fm.end(), {{"sph.kernel", std::string("wendland_c2")}, {"sph.h_over_dp", 1.5}});
   const std::string col_u = fmt::format("u_Re{}", re), col_v = fmt::format("v_Re{}", re);
   const auto tu = read_reference_csv(ctx.data_file("ghia1982_u_vertical_centreline.csv").string());
   const auto tv = read_reference_csv(ctx.data_file("ghia1982_v_horizontal_centreline.csv").string());
@@ -108,7 +119,7 @@ void run_re(const Context& ctx, CaseReport& rep, int re, const Formulation& fm) 
   for (int n : ns) {
     ctx.note(rep.name, fmt::format("{}Re = {}: L/dp = {} ...", who, re, n));
     try {
-      res.push_back(run_level(ctx, file, n, g, fm.overrides));
+      res.push_back(run_level(ctx, file, n, g, ov_fm));
     } catch (const std::exception& e) {  // a formulation that does not hold on this case: the others go on
       if (fm.primary()) throw;
       ctx.note(rep.name, fmt::format("{}Re = {}: L/dp = {}: {}", who, re, n, e.what()));
@@ -190,8 +201,8 @@ void run_re(const Context& ctx, CaseReport& rep, int re, const Formulation& fm) 
       std::vector<Override> overrides;
     };
     const std::vector<Variant> variants = {
-        {"the case file (Wendland C2, h = 1.5 dp, p_b = 5 Pa, Molteni-Colagrossi)", {}},
-        {"Wendland C4, h = 2 dp", {{"sph.kernel", std::string("wendland_c4")}, {"sph.h_over_dp", 2.0}}},
+        {"the case file (Wendland C4, h = 2 dp, p_b = 5 Pa, Molteni-Colagrossi)", {}},
+        {"Wendland C2, h = 1.5 dp", {{"sph.kernel", std::string("wendland_c2")}, {"sph.h_over_dp", 1.5}}},
         {"background pressure rho0 c0^2 / gamma = 14.3 Pa", {{"fluid.background_pressure", 100.0 / 7.0}}},
         {"Antuono density diffusion", {{"sph.density_diffusion", std::string("antuono")}}}};
     const int nv = ctx.quick ? 20 : 50;
@@ -208,18 +219,31 @@ void run_re(const Context& ctx, CaseReport& rep, int re, const Formulation& fm) 
              md_table({"variant", "L1", "L2", "Linf", "wall time"}, rows));
   }
 
-  if (!ctx.quick && fm.key == "isph") {  // what shifting does for ISPH here
-    ctx.note(rep.name, who + "Re = 100 variant at L/dp = 25 without shifting ...");
-    std::vector<Override> ov = fm.overrides;
-    ov.push_back({"shifting.model", std::string("none")});
-    std::string row;
-    try {
-      const CavityRun r = run_level(ctx, file, 25, g, ov);
-      row = fmt::format("largest deviation {} of U", fmt_pct(r.level.err.linf));
-    } catch (const std::exception& e) {
-      row = std::string("the run stopped: ") + e.what();
+  if (!ctx.quick && fm.key == "isph") {  // what shifting and the case file's kernel do for ISPH here
+    struct Variant {
+      std::string what;
+      int n;
+      std::vector<Override> overrides;
+    };
+    std::vector<Override> unshifted = ov_fm, c4 = fm.overrides;
+    unshifted.push_back({"shifting.model", std::string("none")});
+    const std::vector<Variant> variants = {{"without particle shifting", 25, unshifted},
+                                           {"the case file's Wendland C4, h = 2 dp", 25, c4},
+                                           {"the case file's Wendland C4, h = 2 dp", 50, c4}};
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& v : variants) {
+      ctx.note(rep.name, fmt::format("{}Re = 100 variant at L/dp = {}: {} ...", who, v.n, v.what));
+      std::vector<std::string> row = {v.what, fmt::format("L/dp = {}", v.n)};
+      try {
+        const CavityRun r = run_level(ctx, file, v.n, g, v.overrides);
+        row.insert(row.end(), {fmt_pct(r.level.err.l2), fmt_pct(r.level.err.linf), fmt_secs(r.level.wall_seconds)});
+      } catch (const std::exception& e) {
+        row.insert(row.end(), {"stopped", std::string("the run stopped: ") + e.what(), ""});
+      }
+      rows.push_back(row);
     }
-    rep.text("What else was tried with ISPH at Re = 100, L/dp = 25, without particle shifting: " + row + "\n");
+    rep.text("What else was tried with ISPH at Re = 100: errors against Ghia et al. (relative to the lid speed).\n\n" +
+             md_table({"variant", "resolution", "L2", "Linf", "wall time"}, rows));
   }
   const Level& fl = levels.back();
   if (re == 100)
