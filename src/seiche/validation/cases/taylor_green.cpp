@@ -180,6 +180,35 @@ void run_formulation(const Context& ctx, CaseReport& rep, const TaylorGreen& tg,
              md_table({"kernel", "h/dp", "density diffusion", "p_b (Pa)", "d ln E/dt", "error", "L2 velocity, t = 1 s"}, vr));
   }
 
+  // What was tried with WCSPH about its finest level's decay rate (full runs): the shifting
+  // coefficient, the sound speed, the density diffusion and the time step, each changed alone.
+  if (!ctx.quick && fm.primary()) {
+    struct Variant {
+      std::string what;
+      int n;
+      std::vector<Override> overrides;
+    };
+    const std::vector<Variant> variants = {
+        {"shifting.coefficient = 4", 50, {{"shifting.coefficient", 4.0}}},
+        {"shifting.coefficient = 4", 100, {{"shifting.coefficient", 4.0}}},
+        {"shifting.coefficient = 3", 50, {{"shifting.coefficient", 3.0}}},
+        {"shifting.coefficient = 3", 100, {{"shifting.coefficient", 3.0}}},
+        {"fluid.sound_speed = 20 (20 U)", 25, {{"fluid.sound_speed", 20.0}}},
+        {"fluid.sound_speed = 20 (20 U)", 50, {{"fluid.sound_speed", 20.0}}},
+        {"fluid.sound_speed = 20 (20 U)", 100, {{"fluid.sound_speed", 20.0}}},
+        {"sph.delta = 0.05", 100, {{"sph.delta", 0.05}}},
+        {"time.cfl = 0.1", 100, {{"time.cfl", 0.1}}}};
+    std::vector<std::vector<std::string>> vr;
+    for (const auto& v : variants) {
+      ctx.note(rep.name, fmt::format("variant at L/dp = {}: {} ...", v.n, v.what));
+      const TgLevel a = run_level(ctx, v.n, tg, false, v.overrides);
+      vr.push_back({v.what, a.level.label, fmt_num(a.decay_rate, 5), fmt_pct((a.decay_rate - rate) / std::fabs(rate)),
+                    fmt_pct(a.level.err.l2), fmt_secs(a.level.wall_seconds)});
+    }
+    rep.text("What else was tried with WCSPH, each change alone on the case file (with shifting):\n\n" +
+             md_table({"variant", "resolution", "d ln E/dt", "error", "L2 velocity, t = 1 s", "wall time"}, vr));
+  }
+
   // What was tried for the other formulations (full runs), at L/dp = 50.
   if (!ctx.quick && !fm.primary()) {
     struct Variant {
@@ -261,7 +290,8 @@ void run_formulation(const Context& ctx, CaseReport& rep, const TaylorGreen& tg,
   const double rate_err = std::fabs(fine.decay_rate - rate) / std::fabs(rate);
   const std::string tried = ctx.quick ? "" : fm.primary() ? "tried: the kernels, density diffusion and background pressures "
                                                            "of the table 'Formulations tried' without shifting; the "
-                                                           "shifting coefficient (docs/validation.md)"
+                                                           "shifting coefficient, sound speed, density diffusion and "
+                                                           "time step of the table 'What else was tried'"
                                                          : "tried: resolution (the table above)";
   rep.threshold(who + "kinetic-energy decay rate, " + fine.level.label, "within 2 % of 2b", fmt_pct((fine.decay_rate - rate) / std::fabs(rate)),
                 rate_err < 0.02, rate_err < 0.02 ? "" : tried);
