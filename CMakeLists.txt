@@ -20,6 +20,7 @@ find_package(OpenMP REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
+find_package(muparser REQUIRED)  # expressions of x, y, z for the initial fields of fluid blocks
 find_package(Eigen3 REQUIRED NO_MODULE)  # sparse solvers of the ISPH pressure Poisson equation
 
 # Warnings apply to our own targets only.

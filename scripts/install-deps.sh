@@ -7,6 +7,7 @@ packages=(
   libcli11-dev                     # the command line
   libfmt-dev                       # formatting of messages and files
   libeigen3-dev                    # sparse linear algebra (ISPH pressure Poisson equation)
+  libmuparser-dev                  # expressions of x, y, z in case files (initial fields)
   libgtest-dev libbenchmark-dev    # tests and micro-benchmarks
   python3 python3-numpy python3-matplotlib python3-meshio  # plots, and reading our output in tests
 )

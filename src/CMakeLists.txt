@@ -14,6 +14,7 @@ add_library(seiche_core
   seiche/io/atomic_file.cpp
   seiche/io/case_schema.cpp
   seiche/io/case_reader.cpp
+  seiche/io/expression.cpp
   seiche/io/csv_series.cpp
   seiche/io/checkpoint.cpp
   seiche/io/vtu_writer.cpp
@@ -25,7 +26,7 @@ target_include_directories(seiche_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(seiche_core
   PUBLIC seiche_options OpenMP::OpenMP_CXX fmt::fmt
   PRIVATE Eigen3::Eigen
-  PRIVATE seiche_warnings tomlplusplus::tomlplusplus)
+  PRIVATE seiche_warnings tomlplusplus::tomlplusplus muparser::muparser)
 
 # Validation (`seiche validate`): error norms, observed order and GCI, analytical solutions, kernel
 # moments, reference data, the report. The comparison modules, one file per case in

@@ -170,3 +170,63 @@ TEST(CaseParse, SchemaPathsAreUnique) {
   std::set<std::string> seen;
   for (const auto& k : case_schema()) EXPECT_TRUE(seen.insert(k.path).second) << k.path;
 }
+
+// Initial fields of a fluid block as expressions of x, y, z (muparser): each particle gets the
+// value at its own position; the density follows the pressure by the state equation.
+TEST(CaseParse, InitialFieldsFromExpressions) {
+  const std::string text =
+      replace(kValid, "max = [0.5, 0.5]\n",
+              "max = [0.5, 0.5]\nvelocity = [\"-cos(2*pi*x) * sin(2*pi*y)\", 0.25]\npressure = \"100 * x + 50 * y^2\"\n");
+  const CaseSpec c = read_case_text(text, "fields.toml");
+  EXPECT_FALSE(c.geometry[0].hydrostatic);  // the pressure key replaces the hydrostatic start
+  const ParticleSet<2> ps = build_particles<2>(c);
+  const TaitEOS eos = c.wcsph_settings<2>().eos;
+  ASSERT_GT(ps.size(), 50u);
+  double max_u = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const double x = ps.pos[i][0], y = ps.pos[i][1];
+    const double pi = 3.14159265358979323846;
+    EXPECT_NEAR(ps.vel[i][0], -std::cos(2 * pi * x) * std::sin(2 * pi * y), 1e-6) << x << " " << y;
+    EXPECT_FLOAT_EQ(ps.vel[i][1], 0.25f);
+    EXPECT_NEAR(ps.rho[i], eos.density(static_cast<real>(100 * x + 50 * y * y + c.p_background)), 1e-4 * ps.rho[i]);
+    EXPECT_NEAR(ps.p[i], 100 * x + 50 * y * y, 1e-3 * (1 + 100 * x + 50 * y * y) + 0.5);
+    max_u = std::max(max_u, std::fabs(double(ps.vel[i][0])));
+  }
+  EXPECT_GT(max_u, 0.9);  // the field varies over the block: not one value for all
+  // `seiche check` lists the expressions as given.
+  bool listed = false;
+  for (const auto& s : c.settings)
+    if (s.key == "geometry[0].velocity")
+      listed = s.value == "[\"-cos(2*pi*x) * sin(2*pi*y)\", 0.25]" && s.origin == "file";
+  EXPECT_TRUE(listed);
+}
+
+TEST(CaseParse, BadInitialFieldExpressions) {
+  auto with = [&](const std::string& extra) { return replace(kValid, "max = [0.5, 0.5]\n", "max = [0.5, 0.5]\n" + extra); };
+  // Not an expression: the component, the line and muparser's reason.
+  InputError e = error_of(with("velocity = [0.0, \"sin(2*pi*q)\"]\n"));
+  EXPECT_EQ(e.place().key, "geometry[0].velocity[1]");
+  EXPECT_EQ(e.place().line, 17);
+  EXPECT_NE(std::string(e.what()).find("is not an expression of x, y, z"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("q"), std::string::npos) << e.what();
+  EXPECT_EQ(error_of(with("velocity = [0.0, \"2 * (x + \"]\n")).place().key, "geometry[0].velocity[1]");
+  EXPECT_EQ(error_of(with("velocity = [0.0, true]\n")).place().key, "geometry[0].velocity[1]");
+  EXPECT_EQ(error_of(with("velocity = [\"x\"]\n")).place().key, "geometry[0].velocity");  // one per dimension
+  EXPECT_EQ(error_of(with("pressure = \"rho * x\"\n")).place().key, "geometry[0].pressure");
+  // The pressure key and a hydrostatic start exclude each other.
+  e = error_of(with("pressure = 10.0\nhydrostatic = true\n"));
+  EXPECT_EQ(e.place().key, "geometry[0].hydrostatic");
+  // A value that is not finite at some particle, and a pressure the state equation cannot take.
+  e = error_of(with("velocity = [\"sqrt(x - 0.25)\", 0.0]\n"));
+  EXPECT_EQ(e.place().key, "geometry[0].velocity[0]");
+  EXPECT_NE(std::string(e.what()).find("nan"), std::string::npos) << e.what();
+  e = error_of(with("pressure = \"-1e12\"\n"));
+  EXPECT_EQ(e.place().key, "geometry[0].pressure");
+  EXPECT_NE(std::string(e.what()).find("state equation"), std::string::npos) << e.what();
+  // Walls take no initial fields.
+  EXPECT_EQ(error_of(with("pressure = 1.0\n[[geometry]]\nshape = \"box\"\nkind = \"wall\"\nmin = [0.6, 0.0]\nmax = [0.7, 0.1]\n"
+                          "velocity = [\"x\", 0.0]\n"))
+                .place()
+                .key,
+            "geometry[1].velocity");
+}

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "seiche/geometry/lattice_fill.hpp"
+#include "seiche/io/expression.hpp"
 #include "seiche/physics/eos_tait.hpp"
 
 namespace seiche {
@@ -27,6 +29,27 @@ ParticleSet<D> build_particles(const CaseSpec& c) {
   for (std::size_t i = 0; i < lat.x.size(); ++i)
     top[lat.block[i]] = std::max(top[lat.block[i]], dot(lat.x[i], up));
 
+  // The initial fields given as expressions of x, y, z, compiled once per block.
+  struct BlockFields {
+    std::optional<SpaceExpression> velocity[3], pressure;
+  };
+  std::vector<BlockFields> fields(c.geometry.size());
+  for (std::size_t b = 0; b < c.geometry.size(); ++b) {
+    const GeometryBlock& g = c.geometry[b];
+    for (int d = 0; d < D; ++d)
+      if (!g.velocity_expr[d].empty()) fields[b].velocity[d].emplace(g.velocity_expr[d]);
+    if (!g.pressure_expr.empty()) fields[b].pressure.emplace(g.pressure_expr);
+  }
+  // An expression's value at a particle; a value that is not finite is an input error.
+  auto eval = [&](const SpaceExpression& e, const Vec<D, double>& x, const GeometryBlock& g, const std::string& key) {
+    const double v = e(x[0], x[1], D == 3 ? x[2] : 0.0);
+    if (!std::isfinite(v))
+      throw InputError({c.file, g.key + "." + key, 0, 0},
+                       fmt::format("\"{}\" gives {} at the particle at ({}, {}, {})", e.text(), v, x[0], x[1],
+                                   D == 3 ? x[2] : 0.0));
+    return v;
+  };
+
   const double vol = std::pow(c.dp, D);
   ParticleSet<D> ps;
   std::size_t nfluid = 0;
@@ -35,11 +58,20 @@ ParticleSet<D> build_particles(const CaseSpec& c) {
     const Vec<D> x = lat.x[i].template cast<real>();
     const auto grp = static_cast<std::uint16_t>(lat.block[i]);
     if (g.kind == BlockKind::Fluid) {
+      const BlockFields& f = fields[lat.block[i]];
       double p = c.p_background;
       if (g.hydrostatic && gmag > 0) p += c.rho0 * gmag * (top[lat.block[i]] + 0.5 * c.dp - dot(lat.x[i], up));
+      if (f.pressure) p += eval(*f.pressure, lat.x[i], g, "pressure");
       const real rho = eos.density(static_cast<real>(p));
+      if (f.pressure && !(p - c.p_background > -double(eos.B())))
+        throw InputError({c.file, g.key + ".pressure", 0, 0},
+                         fmt::format("the pressure {} Pa at ({}, {}) has no density by the state equation (the Tait "
+                                     "equation needs p above p_b - rho0 c0^2 / gamma)",
+                                     p - c.p_background, lat.x[i][0], lat.x[i][1]));
       Vec<D> u;
-      for (int d = 0; d < D; ++d) u[d] = static_cast<real>(g.velocity[d]);
+      for (int d = 0; d < D; ++d)
+        u[d] = static_cast<real>(f.velocity[d] ? eval(*f.velocity[d], lat.x[i], g, fmt::format("velocity[{}]", d))
+                                               : g.velocity[d]);
       ps.push_back(x, u, rho, eos.pressure(rho), static_cast<real>(rho * vol), Kind::Fluid, grp);
       ++nfluid;
     } else {

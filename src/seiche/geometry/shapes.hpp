@@ -27,7 +27,9 @@ struct GeometryBlock {
   Side side = Side::Outside;
   // Faces left open by a hollow block: box "-x" "+x" "-y" "+y" "-z" "+z"; cylinder "start" "end".
   std::vector<std::string> open;
-  double velocity[3] = {0, 0, 0};                    // fluid: initial velocity
+  double velocity[3] = {0, 0, 0};                    // fluid: initial velocity (constant components)
+  std::string velocity_expr[3];                      // fluid: components given as expressions of x, y, z, or empty
+  std::string pressure_expr;                         // fluid: initial pressure above p_b (an expression), or empty
   bool hydrostatic = true;                           // fluid: initial hydrostatic pressure
   MotionSpec motion;                                 // wall: prescribed motion
   std::string key;                                   // "geometry[i]", for messages

@@ -12,6 +12,7 @@
 #include <toml++/toml.h>
 
 #include "seiche/io/case_schema.hpp"
+#include "seiche/io/expression.hpp"
 
 namespace seiche {
 
@@ -252,6 +253,55 @@ class Reader {
     return def;
   }
 
+  // A number, or a string that is an expression of x, y, z (checked here, so that a typo is
+  // reported with its file, key and line before anything runs).
+  struct FieldValue {
+    double number = 0;
+    std::string expr;  // empty for a number
+  };
+  FieldValue field_value(const std::string& path, const toml::node& e) const {
+    if (e.is_number()) {
+      const double v = e.value<double>().value();
+      if (!std::isfinite(v)) fail(path, "expected a finite number");
+      return {v, {}};
+    }
+    if (!e.is_string()) fail(path, fmt::format("expected a number or an expression of x, y, z (a string), got {}", toml_type_name(e)));
+    const std::string text = e.value<std::string>().value();
+    try {
+      static_cast<void>(SpaceExpression{text});
+    } catch (const std::invalid_argument& err) {
+      fail(path, fmt::format("\"{}\" is not an expression of x, y, z: {}", text, err.what()));
+    }
+    return {0, text};
+  }
+  static std::string field_text(const FieldValue& v) {
+    return v.expr.empty() ? fmt::format("{}", v.number) : "\"" + v.expr + "\"";
+  }
+  std::optional<FieldValue> field_opt(const std::string& path) {
+    const toml::node* n = node(path);
+    if (!n) return std::nullopt;
+    FieldValue v = field_value(path, *n);
+    record(path, field_text(v), "file");
+    return v;
+  }
+  // One number or expression per dimension.
+  std::optional<std::vector<FieldValue>> fields_opt(const std::string& path) {
+    const toml::node* n = node(path);
+    if (!n) return std::nullopt;
+    const toml::array* a = n->as_array();
+    if (!a) fail(path, fmt::format("expected an array of numbers or expressions, got {}", toml_type_name(*n)));
+    if (static_cast<int>(a->size()) != dim_)
+      fail(path, fmt::format("expected {} values (one per dimension, case.dimension = {}), got {}", dim_, dim_, a->size()));
+    std::vector<FieldValue> v;
+    std::string txt;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      v.push_back(field_value(fmt::format("{}[{}]", path, i), *a->get(i)));
+      txt += (txt.empty() ? "" : ", ") + field_text(v.back());
+    }
+    record(path, "[" + txt + "]", "file");
+    return v;
+  }
+
   std::vector<std::string> strings_or(const std::string& path) {
     const toml::node* n = node(path);
     if (!n) {
@@ -397,9 +447,20 @@ void read_geometry(Reader& r, CaseSpec& c) {
         if (r.has(p + k)) r.fail(p + k, "applies to hollow blocks only (set fill = \"hollow\")");
     }
     if (g.kind == BlockKind::Fluid) {
-      copy3(r.reals_or(p + "velocity", std::vector<double>(static_cast<std::size_t>(c.dim), 0.0)), g.velocity);
-      g.hydrostatic = r.boolean_or(p + "hydrostatic", true);
-      allowed.insert({"velocity", "hydrostatic"});
+      if (auto v = r.fields_opt(p + "velocity")) {
+        for (int d = 0; d < c.dim; ++d) {
+          g.velocity[d] = (*v)[static_cast<std::size_t>(d)].number;
+          g.velocity_expr[d] = (*v)[static_cast<std::size_t>(d)].expr;
+        }
+      } else {
+        r.record(p + "velocity", c.dim == 2 ? "[0, 0]" : "[0, 0, 0]", "default");
+      }
+      const auto pressure = r.field_opt(p + "pressure");
+      if (pressure) g.pressure_expr = pressure->expr.empty() ? fmt::format("{}", pressure->number) : pressure->expr;
+      g.hydrostatic = r.boolean_or(p + "hydrostatic", !pressure);
+      if (pressure && g.hydrostatic)
+        r.fail(p + "hydrostatic", "cannot be true with a pressure given: the block's initial pressure is its pressure key");
+      allowed.insert({"velocity", "pressure", "hydrostatic"});
     }
     if (g.kind == BlockKind::Wall) {
       allowed.insert("motion");

@@ -206,8 +206,14 @@ std::vector<KeySpec> make_schema() {
   s.push_back(choices(key("geometry[].open", VT::StringArray, "[]", "",
                           "Hollow blocks: faces left open, e.g. [\"+y\"] for a 2-D tank open at the top; cylinders: \"start\", \"end\"."),
                       {"-x", "+x", "-y", "+y", "-z", "+z", "start", "end"}));
-  s.push_back(per_dim(key("geometry[].velocity", VT::RealArray, "zero", "m/s", "Fluid blocks: initial velocity.")));
-  s.push_back(key("geometry[].hydrostatic", VT::Boolean, "true", "",
+  s.push_back(per_dim(key("geometry[].velocity", VT::ExpressionArray, "zero", "m/s",
+                          "Fluid blocks: initial velocity, each component a number or an expression of the position x, y, z "
+                          "(m), e.g. [\"-cos(2*pi*x)*sin(2*pi*y)\", \"sin(2*pi*x)*cos(2*pi*y)\"] (the muparser syntax: "
+                          "+ - * / ^, pi, sin, cos, exp, sqrt, abs, min, max, ...).")));
+  s.push_back(key("geometry[].pressure", VT::Expression, "none (see hydrostatic)", "Pa",
+                  "Fluid blocks: initial pressure above fluid.background_pressure, a number or an expression of x, y, z "
+                  "(density from the state equation); in place of the hydrostatic pressure, so hydrostatic is then false."));
+  s.push_back(key("geometry[].hydrostatic", VT::Boolean, "true (false when pressure is given)", "",
                   "Fluid blocks: start from hydrostatic pressure below the block's highest particle (density from the state equation)."));
   s.push_back(choices(key("geometry[].motion.type", VT::String, "none", "",
                           "Wall blocks: prescribed motion: `none`, `linear` (translation at constant velocity), `sinusoidal` "
@@ -251,6 +257,8 @@ const char* type_name(ValueType t) {
     case VT::RealArray: return "array of numbers";
     case VT::StringArray: return "array of strings";
     case VT::TableArray: return "array of tables";
+    case VT::Expression: return "number or expression of x, y, z";
+    case VT::ExpressionArray: return "array of numbers or expressions of x, y, z";
   }
   return "?";
 }

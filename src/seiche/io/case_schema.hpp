@@ -9,7 +9,8 @@
 
 namespace seiche {
 
-enum class ValueType { Boolean, Integer, Real, String, RealArray, StringArray, TableArray };
+// Expression, ExpressionArray: numbers or strings that are expressions of x, y, z (io/expression.hpp).
+enum class ValueType { Boolean, Integer, Real, String, RealArray, StringArray, TableArray, Expression, ExpressionArray };
 
 struct KeySpec {
   std::string path;           // "sph.dp", "geometry[].min", "probes.pressure[].name"

@@ -20,6 +20,7 @@ struct TgLevel {
   double decay_rate = 0;        // least-squares slope of ln E(t) over the samples in [0, t_end]
   double decay_rate_umax = 0;   // the same for ln max|u|
   double p_l2 = 0;              // pressure L2 error at t_end relative to rho U^2 e^{2bt} / 2 (max of the exact p - mean)
+  double initial_error = 0;     // largest |u - u_exact| at t = 0 relative to U: the case file's initial field
   std::vector<double> t, E, umax;
   // Particle field at t_end (for the finest level's figure).
   std::vector<double> x, y, speed_err, p;
@@ -45,16 +46,13 @@ TgLevel run_level(const Context& ctx, int n, const TaylorGreen& tg, bool keep_fi
   if (formulation) *formulation = formulation_text(spec);
   Stopwatch sw;
   Simulation<2> sim(spec, run_options(ctx));
-  auto& ps = sim.particles();
-  const TaitEOS eos = spec.wcsph_settings<2>().eos;
+  // The initial velocity and pressure are the case file's (its fluid block's expressions).
+  const auto& ps = sim.particles();
+  TgLevel r;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     const auto u = tg.velocity(ps.pos[i][0], ps.pos[i][1], 0);
-    ps.vel[i] = Vec<2>{{static_cast<real>(u[0]), static_cast<real>(u[1])}};
-    if (spec.scheme != SchemeKind::Isph)  // ISPH keeps rho0 and solves for the pressure
-      ps.rho[i] = eos.density(static_cast<real>(tg.pressure(ps.pos[i][0], ps.pos[i][1], 0) + spec.p_background));
+    r.initial_error = std::max(r.initial_error, std::hypot(ps.vel[i][0] - u[0], ps.vel[i][1] - u[1]) / tg.U);
   }
-  sim.initial_state_changed();
-  TgLevel r;
   r.level = level_of("L", n, spec.dp, ps.size());
   const double t_end = spec.end_time, dt_sample = 0.01;
   auto sample = [&] {
@@ -297,6 +295,10 @@ void run_formulation(const Context& ctx, CaseReport& rep, const TaylorGreen& tg,
                 rate_err < 0.02, rate_err < 0.02 ? "" : tried);
   rep.threshold(who + "L2 velocity error at t = 1 s, " + fine.level.label, "< 2 % of U e^{b}", fmt_pct(fine.level.err.l2),
                 fine.level.err.l2 < 0.02, fine.level.err.l2 < 0.02 ? "" : tried);
+  double initial = 0;
+  for (const auto& x : res) initial = std::max(initial, x.initial_error);
+  rep.sanity(who + "the case file's initial velocity is the analytical one at t = 0, every level", "max |u - u_exact| < 1e-5 U",
+             fmt_num(initial, 3), initial < 1e-5);
   bool finite = true;
   for (const auto& x : res) finite = finite && std::isfinite(x.level.err.l2) && std::isfinite(x.decay_rate);
   rep.sanity(who + "errors and decay rates finite at every level", "finite", finite ? "yes" : "no", finite);
@@ -312,7 +314,8 @@ void run(const Context& ctx, CaseReport& rep) {
   tg.rho = 1;
   rep.setup = fmt::format(
       "Doubly periodic square L = 1 m, U = 1 m/s, nu = 0.01 m^2/s (Re = 100), rho = 1 kg/m^3; particles on a "
-      "lattice with the analytical velocity and pressure (density from the state equation) at t = 0, run to t = 1 s. "
+      "lattice with the analytical velocity and pressure (density from the state equation; the case file's velocity and "
+      "pressure expressions) at t = 0, run to t = 1 s. "
       "Analytical kinetic-energy decay rate 2b = -4 nu k^2 = {:.5g} 1/s. Case file "
       "`validation/cases/taylor_green_2d.toml`; resolutions L/dp = 25, 50, 100. Each pressure formulation in turn: "
       "WCSPH as the case file sets it, then Riemann SPH and ISPH (the case with the keys each needs changed; the "
