@@ -24,7 +24,8 @@ int check_dim(const CaseSpec& spec, std::FILE* out) {
   // The particle fields, the staged arrays of the pair passes, the cell index and permutation of
   // each particle, and the sort's scratch (one array of each field type); plus the cells.
   const std::size_t scratch = sizeof(Vec<D>) + sizeof(real) + 1 + 2 + 4;
-  const std::size_t per_particle = ps.bytes_per_particle() + sim.scheme().stage_bytes_per_particle() + 8 + scratch;
+  const Wcsph<D>* wcsph = sim.wcsph();  // ISPH has no staged pair arrays; its pressure system is assembled each step
+  const std::size_t per_particle = ps.bytes_per_particle() + (wcsph ? wcsph->stage_bytes_per_particle() : 0) + 8 + scratch;
   const std::size_t total = per_particle * n + 4 * std::size_t(sim.cells().cell_count());
 
   fmt::print(out, "case        {} ({})\n", spec.name, spec.file);
@@ -37,7 +38,9 @@ int check_dim(const CaseSpec& spec, std::FILE* out) {
   fmt::print(out, "initial dt  {:.6g} s  (about {:.0f} steps to end_time = {:.6g} s)\n", dt, spec.end_time / dt,
              spec.end_time);
   fmt::print(out, "cells       {} ({:.4g} m wide)\n", sim.cells().cell_count(), sim.cells().cell_width(0));
-  fmt::print(out, "memory      about {:.1f} MB ({} bytes per particle)\n", double(total) / 1e6, per_particle);
+  fmt::print(out, "memory      about {:.1f} MB ({} bytes per particle){}\n", double(total) / 1e6, per_particle,
+             wcsph ? "" : ", and the pressure system of ISPH (a sparse row per fluid particle, 12 bytes per neighbour) "
+                          "with its preconditioner");
   fmt::print(out, "output      {}\n", spec.output_dir);
   // Boxes whose sides are not whole numbers of dp hold fewer layers than their size suggests.
   for (const auto& g : spec.geometry) {

@@ -63,7 +63,8 @@ class Simulation {
   ParticleSet<D>& particles() { return ps_; }
   const CellList<D>& cells() const { return cells_; }
   // WCSPH and Riemann SPH; std::bad_variant_access for ISPH (see isph()).
-  const Wcsph<D>& scheme() const { return std::get<Wcsph<D>>(scheme_); }
+  const Wcsph<D>& scheme() const { return std::get<Wcsph<D>>(scheme_); }  // WCSPH and Riemann SPH runs only
+  const Wcsph<D>* wcsph() const { return std::get_if<Wcsph<D>>(&scheme_); }
   const Isph<D>* isph() const { return std::get_if<Isph<D>>(&scheme_); }
   double support() const;
   const RunState& state() const { return rs_; }

@@ -90,6 +90,38 @@ CavityRun run_level(const Context& ctx, const std::string& file, int n, const Gh
   return r;
 }
 
+// What shifting and the case file's kernel do for ISPH at Re = 100 (full runs): each change alone
+// on ISPH's settings, at L/dp = 25 and 50.
+void try_isph_variants(const Context& ctx, CaseReport& rep, const std::string& file, const Ghia& g, const Formulation& fm,
+                       const std::vector<Override>& ov_fm) {
+  if (ctx.quick) return;
+  const std::string who = fm.name + ", ";
+  struct Variant {
+    std::string what;
+    int n;
+    std::vector<Override> overrides;
+  };
+  std::vector<Override> unshifted = ov_fm, c4 = fm.overrides;
+  unshifted.push_back({"shifting.model", std::string("none")});
+  const std::vector<Variant> variants = {{"without particle shifting", 25, unshifted},
+                                         {"the case file's Wendland C4, h = 2 dp", 25, c4},
+                                         {"the case file's Wendland C4, h = 2 dp", 50, c4}};
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& v : variants) {
+    ctx.note(rep.name, fmt::format("{}Re = 100 variant at L/dp = {}: {} ...", who, v.n, v.what));
+    std::vector<std::string> row = {v.what, fmt::format("L/dp = {}", v.n)};
+    try {
+      const CavityRun r = run_level(ctx, file, v.n, g, v.overrides);
+      row.insert(row.end(), {fmt_pct(r.level.err.l2), fmt_pct(r.level.err.linf), fmt_secs(r.level.wall_seconds)});
+    } catch (const std::exception& e) {
+      row.insert(row.end(), {"stopped", std::string("the run stopped: ") + e.what(), ""});
+    }
+    rows.push_back(row);
+  }
+  rep.text("What else was tried with ISPH at Re = 100: errors against Ghia et al. (relative to the lid speed).\n\n" +
+           md_table({"variant", "resolution", "L2", "Linf", "wall time"}, rows));
+}
+
 void run_re(const Context& ctx, CaseReport& rep, int re, const Formulation& fm) {
   const std::string who = fm.primary() ? "" : fm.name + ", ";
   const std::string file = fmt::format("cavity_re{}.toml", re);
@@ -126,12 +158,15 @@ void run_re(const Context& ctx, CaseReport& rep, int re, const Formulation& fm) 
       std::string done;
       for (const Level& l : levels)
         done += fmt::format("{}{}: largest deviation {} of U", done.empty() ? "" : "; ", l.label, fmt_pct(l.err.linf));
-      rep.text(fmt::format("### {}Re = {}\n\nThe run at L/dp = {} stopped: {}\n\n{}\n", who, re, n, e.what(),
+      rep.text(fmt::format("### {}Re = {}\n\nCase file `validation/cases/{}`, the keys of {} changed. Formulation: {}\n\n"
+                           "The run at L/dp = {} stopped: {}\n\n{}\n",
+                           who, re, file, fm.name, formulation_text(load_case(ctx.case_file(file), ov_fm)), n, e.what(),
                            done.empty() ? std::string("No level completed.") : "Levels completed before it: " + done + "."));
       if (re == 100)
         rep.threshold(who + "Re = 100: largest centreline deviation from Ghia et al., finest level", "< 3 % of U",
                       fmt::format("the run at L/dp = {} stopped", n), false,
                       "see the text of this section and docs/formulations.md");
+      if (fm.key == "isph") try_isph_variants(ctx, rep, file, g, fm, ov_fm);
       return;
     }
     levels.push_back(res.back().level);
@@ -219,32 +254,7 @@ void run_re(const Context& ctx, CaseReport& rep, int re, const Formulation& fm) 
              md_table({"variant", "L1", "L2", "Linf", "wall time"}, rows));
   }
 
-  if (!ctx.quick && fm.key == "isph") {  // what shifting and the case file's kernel do for ISPH here
-    struct Variant {
-      std::string what;
-      int n;
-      std::vector<Override> overrides;
-    };
-    std::vector<Override> unshifted = ov_fm, c4 = fm.overrides;
-    unshifted.push_back({"shifting.model", std::string("none")});
-    const std::vector<Variant> variants = {{"without particle shifting", 25, unshifted},
-                                           {"the case file's Wendland C4, h = 2 dp", 25, c4},
-                                           {"the case file's Wendland C4, h = 2 dp", 50, c4}};
-    std::vector<std::vector<std::string>> rows;
-    for (const auto& v : variants) {
-      ctx.note(rep.name, fmt::format("{}Re = 100 variant at L/dp = {}: {} ...", who, v.n, v.what));
-      std::vector<std::string> row = {v.what, fmt::format("L/dp = {}", v.n)};
-      try {
-        const CavityRun r = run_level(ctx, file, v.n, g, v.overrides);
-        row.insert(row.end(), {fmt_pct(r.level.err.l2), fmt_pct(r.level.err.linf), fmt_secs(r.level.wall_seconds)});
-      } catch (const std::exception& e) {
-        row.insert(row.end(), {"stopped", std::string("the run stopped: ") + e.what(), ""});
-      }
-      rows.push_back(row);
-    }
-    rep.text("What else was tried with ISPH at Re = 100: errors against Ghia et al. (relative to the lid speed).\n\n" +
-             md_table({"variant", "resolution", "L2", "Linf", "wall time"}, rows));
-  }
+  if (fm.key == "isph") try_isph_variants(ctx, rep, file, g, fm, ov_fm);
   const Level& fl = levels.back();
   if (re == 100)
     rep.threshold(who + "Re = 100: largest centreline deviation from Ghia et al., " + fl.label, "< 3 % of U",
