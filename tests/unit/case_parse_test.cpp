@@ -230,3 +230,37 @@ TEST(CaseParse, BadInitialFieldExpressions) {
                 .key,
             "geometry[1].velocity");
 }
+
+// Blocks that reach past a given domain: an error naming the block and the bound, not particles
+// lost at the first step (walls thinner than the kernel support).
+TEST(CaseParse, ParticlesOutsideTheGivenDomain) {
+  auto error_in_simulation = [](const std::string& text) {
+    RunOptions opt;
+    opt.log = nullptr;
+    opt.write_outputs = false;
+    try {
+      Simulation<2> sim(read_case_text(text, "domain.toml"), opt);
+    } catch (const InputError& e) {
+      return e;
+    }
+    ADD_FAILURE() << "no InputError for:\n" << text;
+    return InputError({}, "");
+  };
+  const std::string walls = "[[geometry]]\nshape = \"box\"\nkind = \"wall\"\nmin = [0.0, 0.0]\nmax = [0.5, 0.6]\n"
+                            "fill = \"hollow\"\nopen = [\"+y\"]\n\n[[geometry]]";
+  const std::string tank = replace(kValid, "[[geometry]]", walls);
+  // Three layers of 0.05 m outside the box reach x = -0.125 m.
+  InputError e = error_in_simulation(replace(tank, "[sph]", "[domain]\nmin = [-0.1, -0.2]\nmax = [0.7, 0.8]\n\n[sph]"));
+  EXPECT_EQ(e.place().key, "domain.min");
+  EXPECT_EQ(e.place().line, 10);
+  EXPECT_NE(std::string(e.what()).find("geometry[0] at x = -0.125 m"), std::string::npos) << e.what();
+  e = error_in_simulation(replace(tank, "[sph]", "[domain]\nmin = [-0.2, -0.2]\nmax = [0.6, 0.8]\n\n[sph]"));
+  EXPECT_EQ(e.place().key, "domain.max");
+  // Room for the walls: no error.
+  RunOptions opt;
+  opt.log = nullptr;
+  opt.write_outputs = false;
+  EXPECT_NO_THROW(Simulation<2>(read_case_text(replace(tank, "[sph]", "[domain]\nmin = [-0.2, -0.2]\nmax = [0.7, 0.8]\n\n[sph]"),
+                                               "domain.toml"),
+                                opt));
+}

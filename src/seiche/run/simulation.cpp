@@ -80,6 +80,24 @@ Simulation<D>::Simulation(const CaseSpec& spec, const RunOptions& opt)
   dir_ = opt_.output_dir.empty() ? spec_.output_dir : opt_.output_dir;
 
   domain_bounds<D>(spec_, ps_, lo_, hi_);
+  // A block that reaches past a given domain would lose its particles there at the first step
+  // (walls thinner than the kernel support, without a word): an input error instead.
+  if (spec_.domain_given)
+    for (std::size_t i = 0; i < ps_.size(); ++i)
+      for (int d = 0; d < D; ++d) {
+        const double x = ps_.pos[i][d];
+        if (x >= lo_[d] && x < hi_[d]) continue;
+        const bool low = x < lo_[d];
+        std::size_t count = 0;
+        for (std::size_t j = 0; j < ps_.size(); ++j)
+          count += !(ps_.pos[j][d] >= lo_[d] && ps_.pos[j][d] < hi_[d]);
+        throw InputError(spec_.place_of(low ? "domain.min" : "domain.max"),
+                         fmt::format("{} particle(s) lie outside the domain along {}, e.g. one of {} at {} = {:.6g} m, {} "
+                                     "domain.{}[{}] = {:.6g} m: widen the domain (walls need ceil(support/dp) layers) "
+                                     "or leave out domain.min and domain.max to fit the particles",
+                                     count, "xyz"[d], spec_.geometry[ps_.group[i]].key, "xyz"[d], x,
+                                     low ? "below" : "at or above", low ? "min" : "max", d, low ? lo_[d] : hi_[d]));
+      }
   bool periodic[D];
   for (int d = 0; d < D; ++d) periodic[d] = spec_.periodic[d];
   try {

@@ -37,12 +37,14 @@ CavityRun run_level(const Context& ctx, const std::string& file, int n, const Gh
   ov.push_back({"sph.dp", dp});
   if (ctx.quick) ov.push_back({"case.end_time", 5.0});  // quick runs: 5 L/U
   // The lid as thick as the walls' shell (the kernel support in lattice layers, 3 at h = 1.5 dp
-  // with Wendland C2, 4 at 2 dp) and over the side walls' shell, so that no fluid particle near it
-  // sees a truncated wall.
+  // with Wendland C2, 4 at 2 dp), between the side walls, which rise to its top: no fluid particle
+  // near it sees a truncated wall, and none sees lid particles moving over a side wall (with them,
+  // ISPH's divergence at the corner drew a particle into the right wall at L/dp = 100).
   const CaseSpec first = load_case(ctx.case_file(file), ov);
   const double lid = dp * std::ceil(kernel_support_factor(first.kernel) * first.h / dp - 1e-9);
-  ov.push_back({"geometry[1].min", std::vector<double>{-lid, L}});
-  ov.push_back({"geometry[1].max", std::vector<double>{L + lid, L + lid}});
+  ov.push_back({"geometry[0].max", std::vector<double>{L, L + lid}});
+  ov.push_back({"geometry[1].min", std::vector<double>{0, L}});
+  ov.push_back({"geometry[1].max", std::vector<double>{L, L + lid}});
   const CaseSpec spec = load_case(ctx.case_file(file), ov);
   Stopwatch sw;
   Simulation<2> sim(spec, run_options(ctx));
@@ -91,7 +93,7 @@ CavityRun run_level(const Context& ctx, const std::string& file, int n, const Gh
 }
 
 // What shifting and the case file's kernel do for ISPH at Re = 100 (full runs): each change alone
-// on ISPH's settings, at L/dp = 25 and 50.
+// on ISPH's settings, at L/dp = 25.
 void try_isph_variants(const Context& ctx, CaseReport& rep, const std::string& file, const Ghia& g, const Formulation& fm,
                        const std::vector<Override>& ov_fm) {
   if (ctx.quick) return;
@@ -104,8 +106,7 @@ void try_isph_variants(const Context& ctx, CaseReport& rep, const std::string& f
   std::vector<Override> unshifted = ov_fm, c4 = fm.overrides;
   unshifted.push_back({"shifting.model", std::string("none")});
   const std::vector<Variant> variants = {{"without particle shifting", 25, unshifted},
-                                         {"the case file's Wendland C4, h = 2 dp", 25, c4},
-                                         {"the case file's Wendland C4, h = 2 dp", 50, c4}};
+                                         {"the case file's Wendland C4, h = 2 dp", 25, c4}};
   std::vector<std::vector<std::string>> rows;
   for (const auto& v : variants) {
     ctx.note(rep.name, fmt::format("{}Re = 100 variant at L/dp = {}: {} ...", who, v.n, v.what));
