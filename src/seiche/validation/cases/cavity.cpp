@@ -30,6 +30,7 @@ struct CavityRun {
   std::vector<double> line, u_line, v_line;  // dense centrelines (finest figure)
   std::string formulation;
   double max_dev = 0;
+  std::size_t escaped = 0;         // fluid particles outside the cavity at the end
 };
 
 CavityRun run_level(const Context& ctx, const std::string& file, int n, const Ghia& g, std::vector<Override> ov = {}) {
@@ -89,6 +90,9 @@ CavityRun run_level(const Context& ctx, const std::string& file, int n, const Gh
   for (std::size_t i = 0; i < g.x.size(); ++i) acc.add(r.v[i] - g.v[i]);
   r.level.err = acc.result(U);
   r.level.wall_seconds = sw.seconds();
+  const auto& ps = sim.particles();
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.is_fluid(i) && !(ps.pos[i][0] > 0 && ps.pos[i][0] < L && ps.pos[i][1] > 0 && ps.pos[i][1] < L)) ++r.escaped;
   return r;
 }
 
@@ -245,9 +249,13 @@ void run_re(const Context& ctx, CaseReport& rep, int re, const Formulation& fm) 
     std::vector<std::vector<std::string>> rows;
     for (const auto& v : variants) {
       ctx.note(rep.name, fmt::format("Re = 100 variant at L/dp = {}: {} ...", nv, v.what));
-      const CavityRun r = run_level(ctx, file, nv, g, v.overrides);
-      rows.push_back({v.what, fmt_pct(r.level.err.l1), fmt_pct(r.level.err.l2), fmt_pct(r.level.err.linf),
-                      fmt_secs(r.level.wall_seconds)});
+      try {  // a variant that does not hold is reported as such; the case goes on
+        const CavityRun r = run_level(ctx, file, nv, g, v.overrides);
+        rows.push_back({v.what, fmt_pct(r.level.err.l1), fmt_pct(r.level.err.l2), fmt_pct(r.level.err.linf),
+                        fmt_secs(r.level.wall_seconds)});
+      } catch (const std::exception& e) {
+        rows.push_back({v.what, "stopped", "", std::string("the run stopped: ") + e.what(), ""});
+      }
     }
     rep.text(fmt::format("What was tried at Re = 100, each change alone at L/dp = {}: errors against Ghia et al. "
                          "(relative to the lid speed).\n\n",
@@ -277,6 +285,10 @@ void run_re(const Context& ctx, CaseReport& rep, int re, const Formulation& fm) 
       }
   rep.sanity(fmt::format("{}Re = {}: centreline velocities finite and bounded by the lid speed, every level", who, re),
              "max |u| < 1.2 U", fmt::format("{}", fmt_num(vmax / U, 3)), finite && vmax < 1.2 * U);
+  std::size_t escaped = 0;
+  for (const auto& r : res) escaped += r.escaped;
+  rep.sanity(fmt::format("{}Re = {}: fluid particles inside the cavity at the end, every level", who, re),
+             "none outside [0, L]^2", fmt::format("{} outside", escaped), escaped == 0);
 }
 
 void run(const Context& ctx, CaseReport& rep) {
