@@ -236,8 +236,8 @@ void check_cavity_pinned(int n, int steps) {
              {"h_over_dp = 2.0", "h_over_dp = 1.5"},
              {"[walls]", "[shifting]\nmodel = \"lind\"\n\n[walls]"},
              {"dp = 0.02", "dp = " + dp},
-             {"max = [1.0, 1.08]", "max = [1.0, 1." + lid.substr(2) + "]"},    // the side walls
-             {"max = [1.0, 1.08]", "max = [1.0, 1." + lid.substr(2) + "]"}};  // the lid
+             {"min = [-0.08, 1.0]", "min = [-" + lid + ", 1.0]"},
+             {"max = [1.08, 1.08]", "max = [1." + lid.substr(2) + ", 1." + lid.substr(2) + "]"}};
   const CaseSpec c = edited_case(source("validation/cases/cavity_re100.toml"), e);
   ASSERT_EQ(c.scheme, SchemeKind::Isph);
   RunOptions opt;

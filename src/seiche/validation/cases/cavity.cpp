@@ -38,14 +38,13 @@ CavityRun run_level(const Context& ctx, const std::string& file, int n, const Gh
   ov.push_back({"sph.dp", dp});
   if (ctx.quick) ov.push_back({"case.end_time", 5.0});  // quick runs: 5 L/U
   // The lid as thick as the walls' shell (the kernel support in lattice layers, 3 at h = 1.5 dp
-  // with Wendland C2, 4 at 2 dp), between the side walls, which rise to its top: no fluid particle
-  // near it sees a truncated wall, and none sees lid particles moving over a side wall (with them,
-  // ISPH's divergence at the corner drew a particle into the right wall at L/dp = 100).
+  // with Wendland C2, 4 at 2 dp) and over the side walls' shell, so that no fluid particle near it
+  // sees a truncated wall. (A lid between the side walls, which then rise to its top, was tried:
+  // WCSPH let up to 87 fluid particles into the lid at L/dp = 50; docs/formulations.md.)
   const CaseSpec first = load_case(ctx.case_file(file), ov);
   const double lid = dp * std::ceil(kernel_support_factor(first.kernel) * first.h / dp - 1e-9);
-  ov.push_back({"geometry[0].max", std::vector<double>{L, L + lid}});
-  ov.push_back({"geometry[1].min", std::vector<double>{0, L}});
-  ov.push_back({"geometry[1].max", std::vector<double>{L, L + lid}});
+  ov.push_back({"geometry[1].min", std::vector<double>{-lid, L}});
+  ov.push_back({"geometry[1].max", std::vector<double>{L + lid, L + lid}});
   const CaseSpec spec = load_case(ctx.case_file(file), ov);
   Stopwatch sw;
   Simulation<2> sim(spec, run_options(ctx));
@@ -91,8 +90,10 @@ CavityRun run_level(const Context& ctx, const std::string& file, int n, const Gh
   r.level.err = acc.result(U);
   r.level.wall_seconds = sw.seconds();
   const auto& ps = sim.particles();
+  const double tol = dp / 2;  // half way to the first wall layer: beyond it, the particle is in the wall
   for (std::size_t i = 0; i < ps.size(); ++i)
-    if (ps.is_fluid(i) && !(ps.pos[i][0] > 0 && ps.pos[i][0] < L && ps.pos[i][1] > 0 && ps.pos[i][1] < L)) ++r.escaped;
+    if (ps.is_fluid(i) && !(ps.pos[i][0] > -tol && ps.pos[i][0] < L + tol && ps.pos[i][1] > -tol && ps.pos[i][1] < L + tol))
+      ++r.escaped;
   return r;
 }
 
@@ -288,7 +289,7 @@ void run_re(const Context& ctx, CaseReport& rep, int re, const Formulation& fm) 
   std::size_t escaped = 0;
   for (const auto& r : res) escaped += r.escaped;
   rep.sanity(fmt::format("{}Re = {}: fluid particles inside the cavity at the end, every level", who, re),
-             "none outside [0, L]^2", fmt::format("{} outside", escaped), escaped == 0);
+             "none more than dp/2 outside [0, L]^2", fmt::format("{} outside", escaped), escaped == 0);
 }
 
 void run(const Context& ctx, CaseReport& rep) {
