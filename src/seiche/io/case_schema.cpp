@@ -171,7 +171,7 @@ std::vector<KeySpec> make_schema() {
                       {"no_slip", "free_slip"}));
   // [domain]
   s.push_back(per_dim(key("domain.min", VT::RealArray, "bounding box of the particles, grown by domain.margin", "m",
-                          "Lower corner of the computational domain; particles that leave the domain are removed.")));
+                          "Lower corner of the computational domain: it must hold every particle the geometry makes (an error names any outside); particles that leave it during the run are removed.")));
   s.push_back(per_dim(key("domain.max", VT::RealArray, "bounding box of the particles, grown by domain.margin", "m",
                           "Upper corner of the computational domain.")));
   s.push_back(nonnegative(key("domain.margin", VT::Real, "0.1", "-",
