@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The lid-corner experiment of docs/formulations.md ("Known limitation: ISPH in the cavity at
 # L/dp = 100"): the Re = 100 cavity of validation/cases, run with `seiche run` and a frame every
-# 0.01 s, printing the fluid particles more than dp/2 outside the cavity per frame:
+# 0.01 s, printing the fluid particles more than dp/2 outside the cavity per frame (and, at the
+# end, those removed on leaving the domain):
 #   1. ISPH with the validation's keys (Wendland C2 at h = 1.5 dp, Lind shifting) at L/dp = 100,
 #      the lid over the side walls as the case file has it, to t = 0.3 s;
 #   2. the same with the lid between the side walls (which then rise to its top);
@@ -44,7 +45,7 @@ open(name, 'w').write(t)
 PY
   echo "== $1: $2, lid $3 the side walls, L/dp = $4, to t = $5 s"
   "$bin" run "$out/$1.toml" -o "$out/$1" --threads "$threads" --end-time "$5" > "$out/$1.log" 2>&1 || true
-  grep -E "^error" "$out/$1.log" | cut -c1-200 || echo "reached t = $5 s"
+  grep -E "^error" "$out/$1.log" | cut -c1-200 || grep -E "^Done" "$out/$1.log" | grep -oE "[0-9]+ particles \([0-9]+ fluid\), [0-9]+ removed" | sed "s/^/reached t = $5 s: /"
   /usr/bin/python3 - "$out/$1" "$4" "${6:-0.01}" <<'PY'
 import glob, sys, meshio, numpy as np
 tol, every = 0.5 / int(sys.argv[2]), float(sys.argv[3])

@@ -30,7 +30,7 @@ struct CavityRun {
   std::vector<double> line, u_line, v_line;  // dense centrelines (finest figure)
   std::string formulation;
   double max_dev = 0;
-  std::size_t escaped = 0;         // fluid particles outside the cavity at the end
+  std::size_t escaped = 0;         // fluid particles outside the cavity at the end, or removed on leaving the domain
 };
 
 CavityRun run_level(const Context& ctx, const std::string& file, int n, const Ghia& g, std::vector<Override> ov = {}) {
@@ -51,6 +51,8 @@ CavityRun run_level(const Context& ctx, const std::string& file, int n, const Gh
   CavityRun r;
   r.formulation = formulation_text(spec);
   r.level = level_of("L", n, dp, sim.particles().size());
+  std::size_t fluid0 = 0;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) fluid0 += sim.particles().is_fluid(i);
   const double t_end = spec.end_time, t_avg = 0.9 * t_end, dt_sample = t_end / 200;
   r.u.assign(g.y.size(), 0.0);
   r.v.assign(g.x.size(), 0.0);
@@ -91,6 +93,9 @@ CavityRun run_level(const Context& ctx, const std::string& file, int n, const Gh
   r.level.wall_seconds = sw.seconds();
   const auto& ps = sim.particles();
   const double tol = dp / 2;  // half way to the first wall layer: beyond it, the particle is in the wall
+  std::size_t fluid1 = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) fluid1 += ps.is_fluid(i);
+  r.escaped = fluid0 - fluid1;  // those that went through a wall and out of the domain
   for (std::size_t i = 0; i < ps.size(); ++i)
     if (ps.is_fluid(i) && !(ps.pos[i][0] > -tol && ps.pos[i][0] < L + tol && ps.pos[i][1] > -tol && ps.pos[i][1] < L + tol))
       ++r.escaped;
@@ -289,7 +294,7 @@ void run_re(const Context& ctx, CaseReport& rep, int re, const Formulation& fm) 
   std::size_t escaped = 0;
   for (const auto& r : res) escaped += r.escaped;
   rep.sanity(fmt::format("{}Re = {}: fluid particles inside the cavity at the end, every level", who, re),
-             "none more than dp/2 outside [0, L]^2", fmt::format("{} outside", escaped), escaped == 0);
+             "none more than dp/2 outside [0, L]^2 or removed", fmt::format("{} outside or removed", escaped), escaped == 0);
 }
 
 void run(const Context& ctx, CaseReport& rep) {
