@@ -5,11 +5,12 @@
 # end, those removed on leaving the domain):
 #   1. ISPH with the validation's keys (Wendland C2 at h = 1.5 dp, Lind shifting) at L/dp = 100,
 #      the lid over the side walls as the case file has it, to t = 0.3 s;
-#   2. the same with the lid between the side walls (which then rise to its top);
+#   2. the same with the lid between the side walls (which then rise to its top), and so at
+#      L/dp = 25 and 50 to t = 3 s (a frame every 0.5 s);
 #   3. WCSPH as the case file sets it at L/dp = 50 with that lid between the walls, to t = 2 s;
 #   4. Riemann SPH (the validation's keys) at L/dp = 50, the case file's lid, to t = 10 s (a frame
 #      every 0.5 s).
-# About 7 min on 1 thread. Usage: scripts/cavity-lid-corner.sh [threads]
+# About 14 min on 1 thread. Usage: scripts/cavity-lid-corner.sh [threads]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 threads=${1:-2}
@@ -59,6 +60,8 @@ PY
 }
 run isph_over isph over 100 0.3
 run isph_between isph between 100 0.3
+run isph_between_25 isph between 25 3.0 0.5
+run isph_between_50 isph between 50 3.0 0.5
 run wcsph_between wcsph between 50 2.0
 run riemann_over riemann over 50 10.0 0.5
 rm -rf "$out"

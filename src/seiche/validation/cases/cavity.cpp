@@ -33,29 +33,20 @@ struct CavityRun {
   std::size_t escaped = 0;         // fluid particles outside the cavity at the end, or removed on leaving the domain
 };
 
-// `lid_between`: the lid spans the cavity only and the side walls rise to its top (ISPH), in place
-// of the lid over the side walls' shell (WCSPH, Riemann SPH); docs/formulations.md.
-CavityRun run_level(const Context& ctx, const std::string& file, int n, const Ghia& g, std::vector<Override> ov = {},
-                    bool lid_between = false) {
+CavityRun run_level(const Context& ctx, const std::string& file, int n, const Ghia& g, std::vector<Override> ov = {}) {
   const double dp = L / n;
   ov.push_back({"sph.dp", dp});
   if (ctx.quick) ov.push_back({"case.end_time", 5.0});  // quick runs: 5 L/U
   // The lid as thick as the walls' shell (the kernel support in lattice layers, 3 at h = 1.5 dp
-  // with Wendland C2, 4 at 2 dp), so that no fluid particle near it sees a truncated wall; over
-  // the side walls' shell, or between the side walls, which then rise to its top. Over the walls,
-  // ISPH's fluid is drawn into the right wall below the lid's overhang and the run stops at L/dp =
-  // 100; between them, WCSPH let up to 87 fluid particles into the lid at L/dp = 50 and Riemann SPH
-  // lost 30 (docs/formulations.md, scripts/cavity-lid-corner.sh).
+  // with Wendland C2, 4 at 2 dp) and over the side walls' shell, so that no fluid particle near it
+  // sees a truncated wall. (A lid between the side walls, which then rise to its top, was tried:
+  // WCSPH let up to 87 fluid particles into the lid at L/dp = 50, Riemann SPH lost 30, and ISPH,
+  // which holds there at L/dp = 50 and 100, stops at L/dp = 25 with a particle shot up the left
+  // wall at the lid's corner; docs/formulations.md, scripts/cavity-lid-corner.sh.)
   const CaseSpec first = load_case(ctx.case_file(file), ov);
   const double lid = dp * std::ceil(kernel_support_factor(first.kernel) * first.h / dp - 1e-9);
-  if (lid_between) {
-    ov.push_back({"geometry[0].max", std::vector<double>{L, L + lid}});
-    ov.push_back({"geometry[1].min", std::vector<double>{0.0, L}});
-    ov.push_back({"geometry[1].max", std::vector<double>{L, L + lid}});
-  } else {
-    ov.push_back({"geometry[1].min", std::vector<double>{-lid, L}});
-    ov.push_back({"geometry[1].max", std::vector<double>{L + lid, L + lid}});
-  }
+  ov.push_back({"geometry[1].min", std::vector<double>{-lid, L}});
+  ov.push_back({"geometry[1].max", std::vector<double>{L + lid, L + lid}});
   const CaseSpec spec = load_case(ctx.case_file(file), ov);
   Stopwatch sw;
   Simulation<2> sim(spec, run_options(ctx));
@@ -133,7 +124,7 @@ void try_isph_variants(const Context& ctx, CaseReport& rep, const std::string& f
     ctx.note(rep.name, fmt::format("{}Re = 100 variant at L/dp = {}: {} ...", who, v.n, v.what));
     std::vector<std::string> row = {v.what, fmt::format("L/dp = {}", v.n)};
     try {
-      const CavityRun r = run_level(ctx, file, v.n, g, v.overrides, true);
+      const CavityRun r = run_level(ctx, file, v.n, g, v.overrides);
       row.insert(row.end(), {fmt_pct(r.level.err.l2), fmt_pct(r.level.err.linf), fmt_secs(r.level.wall_seconds)});
     } catch (const std::exception& e) {
       row.insert(row.end(), {"stopped", std::string("the run stopped: ") + e.what(), ""});
@@ -173,7 +164,7 @@ void run_re(const Context& ctx, CaseReport& rep, int re, const Formulation& fm) 
   for (int n : ns) {
     ctx.note(rep.name, fmt::format("{}Re = {}: L/dp = {} ...", who, re, n));
     try {
-      res.push_back(run_level(ctx, file, n, g, ov_fm, fm.key == "isph"));
+      res.push_back(run_level(ctx, file, n, g, ov_fm));
     } catch (const std::exception& e) {  // a formulation that does not hold on this case: the others go on
       if (fm.primary()) throw;
       ctx.note(rep.name, fmt::format("{}Re = {}: L/dp = {}: {}", who, re, n, e.what()));
@@ -311,7 +302,7 @@ void run_re(const Context& ctx, CaseReport& rep, int re, const Formulation& fm) 
 void run(const Context& ctx, CaseReport& rep) {
   rep.setup =
       "Square cavity L = 1 m, lid y = 1 sliding at U = 1 m/s along x from t = 0 (a `sliding` wall as thick as the "
-      "kernel support, over the side walls; for ISPH between them, the side walls rising to its top), fluid at rest, no gravity; Re = U L/nu = 100 (run to t = 10 s) and 1000 (to t = 20 s). "
+      "kernel support, over the side walls), fluid at rest, no gravity; Re = U L/nu = 100 (run to t = 10 s) and 1000 (to t = 20 s). "
       "Reference: Ghia, Ghia & Shin (1982) Tables I and II (a 129 x 129 multigrid solution, not exact). "
       "Resolutions L/dp = 25, 50, 100 (a quick run: L/dp = 20 to t = 5 s). WCSPH at both Reynolds numbers, then "
       "Riemann SPH and ISPH at Re = 100.";
