@@ -96,7 +96,7 @@ TankResult run_tank(const Context& ctx, const std::string& file, const std::stri
 
 void run_family(const Context& ctx, CaseReport& rep, int dim, const std::string& walls, const Formulation& fm) {
   const std::string file = dim == 2 ? "hydrostatic_tank_2d.toml" : "hydrostatic_tank_3d.toml";
-  std::vector<int> ns = dim == 2 ? std::vector<int>{10, 20, 40} : std::vector<int>{10, 14, 20};
+  std::vector<int> ns = dim == 2 ? std::vector<int>{10, 20, 40, 80} : std::vector<int>{10, 14, 20};
   if (ctx.quick) ns.resize(dim == 2 ? 2 : 1);  // quick runs: the two coarsest levels in 2-D, the coarsest in 3-D
   const std::string tag = fmt::format("{}{}-D, {} walls", fm.primary() ? "" : fm.name + ", ", dim, walls);
   std::vector<TankResult> res;
@@ -126,9 +126,11 @@ void run_family(const Context& ctx, CaseReport& rep, int dim, const std::string&
     // The other smoothing length of still_tank_2d_overrides (case_setup.hpp): 1.5 dp for WCSPH
     // (about 21 neighbours: the square lattice rearranges after 0.4 s at H/dp = 40 and the water
     // never settles), 2 dp for Riemann SPH and ISPH.
+    // At H/dp = 40, the finest level before H/dp = 80 was added (an eighth of its cost).
     const double h_other = fm.primary() ? 1.5 : 2.0;
-    ctx.note(rep.name, fmt::format("{}: H/dp = {} with h = {} dp ...", tag, ns.back(), h_other));
-    const TankResult t = run_tank<2>(ctx, file, walls, ns.back(), fm, {{"sph.h_over_dp", h_other}});
+    const int n_tried = 40;
+    ctx.note(rep.name, fmt::format("{}: H/dp = {} with h = {} dp ...", tag, n_tried, h_other));
+    const TankResult t = run_tank<2>(ctx, file, walls, n_tried, fm, {{"sph.h_over_dp", h_other}});
     rep.text(fmt::format("Tried: h = {} dp, {}: pressure L2 {} of rho0 g H, kinetic energy {} (first quarter) and {} (last "
                          "quarter), last / first {}, largest speed at the end {} sqrt(gH), {} particles out.\n",
                          fmt_num(h_other, 2), t.level.label, fmt_pct(t.level.err.l2), fmt_num(t.ke_first, 3),
@@ -217,7 +219,7 @@ void run(const Context& ctx, CaseReport& rep) {
       "Still water, depth H = 0.5 m: a 2-D tank 1 m wide and a 3-D tank 0.25 m x 0.25 m, open at the top, started "
       "from the hydrostatic density; run for 1.5 s (2-D, 6.6 sqrt(H/g)) and 1.0 s (3-D). The pressure of each particle is averaged over "
       "the last quarter of the run and compared with rho0 g (H - z), H the initial depth. Each wall condition: "
-      "Adami et al. (2012) dummy particles and dynamic boundary particles (Crespo et al. 2007). 2-D H/dp = 10, 20, 40 "
+      "Adami et al. (2012) dummy particles and dynamic boundary particles (Crespo et al. 2007). 2-D H/dp = 10, 20, 40, 80 "
       "(ratio 2); 3-D H/dp = 10, 14, 20 (ratios 1.4 and 1.43, close to sqrt 2). WCSPH with each wall condition in "
       "2-D and 3-D, then Riemann SPH and ISPH in the 2-D tank with Adami walls.";
   rep.formulation = "Given per tank below (from the resolved case settings).";
