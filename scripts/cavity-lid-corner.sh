@@ -46,7 +46,7 @@ open(name, 'w').write(t)
 PY
   echo "== $1: $2, lid $3 the side walls, L/dp = $4, to t = $5 s"
   "$bin" run "$out/$1.toml" -o "$out/$1" --threads "$threads" --end-time "$5" > "$out/$1.log" 2>&1 || true
-  grep -E "^error" "$out/$1.log" | cut -c1-200 || grep -E "^Done" "$out/$1.log" | grep -oE "[0-9]+ particles \([0-9]+ fluid\), [0-9]+ removed" | sed "s/^/reached t = $5 s: /"
+  grep -E "^error" "$out/$1.log" | cut -c1-330 || grep -E "^Done" "$out/$1.log" | grep -oE "[0-9]+ particles \([0-9]+ fluid\), [0-9]+ removed" | sed "s/^/reached t = $5 s: /"
   /usr/bin/python3 - "$out/$1" "$4" "${6:-0.01}" <<'PY'
 import glob, sys, meshio, numpy as np
 tol, every = 0.5 / int(sys.argv[2]), float(sys.argv[3])
