@@ -163,6 +163,13 @@ TEST(FormulationParse, KeysOfAnotherFormulationAreRefused) {
   expect_refused(with("scheme = \"isph\"", "[isph]\ngmres_restart = 50\n"),
                  "isph.gmres_restart", "applies to isph.solver = \"gmres\" only");
   EXPECT_NO_THROW(read_case_text(with("scheme = \"isph\"", "[isph]\nsolver = \"gmres\"\ngmres_restart = 50\n"), "ok.toml"));
+  expect_refused(with("scheme = \"isph\"", "[isph]\npreconditioner = \"jacobi\"\nilut_fill_factor = 4\n"),
+                 "isph.ilut_fill_factor", "applies to isph.preconditioner = \"ilut\" only");
+  const CaseSpec ilut =
+      read_case_text(with("scheme = \"isph\"", "[isph]\nilut_drop_tolerance = 1e-5\nilut_fill_factor = 8\n"), "ok.toml");
+  EXPECT_EQ(ilut.pressure_solver.ilut_drop_tolerance, 1e-5);
+  EXPECT_EQ(ilut.pressure_solver.ilut_fill_factor, 8);
+  EXPECT_EQ(read_case_text(with("scheme = \"isph\""), "ok.toml").pressure_solver.ilut_fill_factor, 10);
 }
 
 TEST(FormulationParse, ShiftingAndFreeSurfaceKeysNeedTheirModel) {

@@ -123,7 +123,9 @@ std::vector<KeySpec> make_schema() {
                           "Krylov solver of the pressure Poisson equation (seed eq. 22c): `bicgstab` (Eigen's BiCGSTAB) or `gmres` (restarted GMRES)."),
                       {"bicgstab", "gmres"}));
   s.push_back(choices(key("isph.preconditioner", VT::String, "ilut", "",
-                          "Preconditioner: `ilut` (incomplete LU with threshold, Saad 1994) or `jacobi` (diagonal)."),
+                          "Preconditioner: `ilut` (incomplete LU with threshold, Saad 1994; its factorisation and triangular solves run on one "
+                          "thread) or `jacobi` (diagonal: more iterations, each on every thread; in 2-D on 2 threads the faster of "
+                          "the two, docs/performance.md)."),
                       {"ilut", "jacobi"}));
   s.push_back(choices(key("isph.laplacian", VT::String, "consistent", "",
                           "Laplacian of the pressure Poisson equation: `morris` (seed eq. 10 as it stands) or `consistent` "
@@ -139,6 +141,14 @@ std::vector<KeySpec> make_schema() {
                   "Iterations after which an unconverged solve stops the run (with the step, residual and iterations; the last checkpoint is kept)."));
   s.back().at_least = 1.0;
   s.push_back(key("isph.gmres_restart", VT::Integer, "30", "-", "GMRES: Krylov vectors kept before a restart."));
+  s.back().at_least = 1.0;
+  s.push_back(key("isph.ilut_drop_tolerance", VT::Real, "1e-4", "-",
+                  "ILUT: entries of the factors smaller than this times their row's norm are dropped. Smaller: a "
+                  "closer factorisation, fewer iterations, more time per step (docs/performance.md)."));
+  s.back().greater_than = 0.0;
+  s.back().at_most = 0.5;
+  s.push_back(key("isph.ilut_fill_factor", VT::Integer, "10", "-",
+                  "ILUT: the most nonzeros each row of L and of U keeps, as a multiple of the matrix row's."));
   s.back().at_least = 1.0;
   // [free_surface]
   s.push_back(choices(key("free_surface.criterion", VT::String, "divergence", "",

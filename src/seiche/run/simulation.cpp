@@ -26,6 +26,8 @@ std::string pressure_solve_hint(const CaseSpec& c) {
   std::string h = "a larger isph.max_iterations or isph.tolerance";
   const PressureSolverSettings& s = c.pressure_solver;
   if (s.preconditioner == PreconditionerKind::Jacobi) h += ", isph.preconditioner = \"ilut\"";
+  else h += fmt::format(", a smaller isph.ilut_drop_tolerance (now {:g}) or a larger isph.ilut_fill_factor (now {})",
+                        s.ilut_drop_tolerance, s.ilut_fill_factor);
   if (s.solver == LinearSolverKind::BiCGSTAB) h += ", isph.solver = \"gmres\"";
   else h += fmt::format(", a longer isph.gmres_restart (now {}) or isph.solver = \"bicgstab\"", s.gmres_restart);
   if (c.ppe_laplacian == PpeLaplacian::Consistent) h += ", isph.laplacian = \"morris\"";

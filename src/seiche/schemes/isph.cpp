@@ -440,9 +440,9 @@ void Isph<D>::solve_pressure(const CellList<D>& cells, ParticleSet<D>& ps, doubl
     ScopedTimer timer(slot(&StageTimes::integration));
     const PressureSolverSettings& ss = s_.solver;
     if (ss.preconditioner == PreconditionerKind::IncompleteLU)
-      ok = solve_with<Eigen::IncompleteLUT<double>>(ss, A, b, x, iterations, residual, [](Eigen::IncompleteLUT<double>& p) {
-        p.setDroptol(1e-4);
-        p.setFillfactor(10);
+      ok = solve_with<Eigen::IncompleteLUT<double>>(ss, A, b, x, iterations, residual, [&ss](Eigen::IncompleteLUT<double>& p) {
+        p.setDroptol(ss.ilut_drop_tolerance);
+        p.setFillfactor(ss.ilut_fill_factor);
       });
     else
       ok = solve_with<Eigen::DiagonalPreconditioner<double>>(ss, A, b, x, iterations, residual,

@@ -41,6 +41,13 @@ struct PressureSolverSettings {
   double tolerance = 1e-6;  // relative residual |A p - b| / |b|
   int max_iterations = 1000;
   int gmres_restart = 30;
+  // Incomplete LU with threshold (Eigen's IncompleteLUT): entries below ilut_drop_tolerance times
+  // their row's norm are dropped, and each row keeps at most ilut_fill_factor times its nonzeros
+  // in L and in U. Less fill costs more iterations but less factorisation and fewer flops per
+  // iteration (the factorisation and its triangular solves run on one thread; the Jacobi
+  // preconditioner's iterations on all): scripts/isph-preconditioner-sweep.sh, docs/performance.md.
+  double ilut_drop_tolerance = 1e-4;
+  int ilut_fill_factor = 10;
 };
 
 template <int D>

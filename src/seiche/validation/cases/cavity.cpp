@@ -115,8 +115,9 @@ void try_isph_variants(const Context& ctx, CaseReport& rep, const std::string& f
     int n;
     std::vector<Override> overrides;
   };
-  std::vector<Override> unshifted = ov_fm, c4 = fm.overrides;
+  std::vector<Override> unshifted = ov_fm, c4 = ov_fm;  // a later override of a key replaces an earlier one
   unshifted.push_back({"shifting.model", std::string("none")});
+  c4.insert(c4.end(), {{"sph.kernel", std::string("wendland_c4")}, {"sph.h_over_dp", 2.0}});
   const std::vector<Variant> variants = {{"without particle shifting", 25, unshifted},
                                          {"the case file's Wendland C4, h = 2 dp", 25, c4}};
   std::vector<std::vector<std::string>> rows;
@@ -141,9 +142,13 @@ void run_re(const Context& ctx, CaseReport& rep, int re, const Formulation& fm) 
   // The formulation's keys; ISPH keeps Wendland C2 at h = 1.5 dp in place of the Re = 100 case
   // file's Wendland C4 at 2 dp: it reached 1.82 % at L/dp = 50 with them, and a wider kernel makes
   // its L/dp = 100 solve (about an hour on 2 cores) denser still. The C4 runs are tried below.
+  // And the Jacobi preconditioner: at L/dp = 100 a step costs a third of what it does with the
+  // default incomplete LU on 2 threads (scripts/isph-preconditioner-sweep.sh, docs/performance.md).
   std::vector<Override> ov_fm = fm.overrides;
   if (fm.key == "isph" && re == 100)
-    ov_fm.insert(ov_fm.end(), {{"sph.kernel", std::string("wendland_c2")}, {"sph.h_over_dp", 1.5}});
+    ov_fm.insert(ov_fm.end(), {{"sph.kernel", std::string("wendland_c2")},
+                               {"sph.h_over_dp", 1.5},
+                               {"isph.preconditioner", std::string("jacobi")}});
   // Riemann SPH and ISPH take the Lennard-Jones wall guard (walls.guard, boundaries/wall_guard.hpp):
   // without it their fluid passes into the right wall below the lid, where the lid drags it into
   // the corner (Riemann SPH lost 270 particles over the three levels, ISPH stopped at L/dp = 100;
