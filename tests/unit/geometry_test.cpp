@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "seiche/core/error.hpp"
 #include "seiche/geometry/build_particles.hpp"
 #include "seiche/geometry/lattice_fill.hpp"
 #include "seiche/io/case_reader.hpp"
@@ -118,4 +119,78 @@ max = [1.0, 2.0]
     EXPECT_GT(ps.rho[i], 1000.0 - 1e-3);
     EXPECT_NEAR(ps.mass[i], ps.rho[i] * 0.01, 1e-6 * ps.mass[i]);
   }
+}
+
+namespace {
+const char* jitter_case(const std::string& fluid_keys, const std::string& wall_keys = "") {
+  static std::string text;
+  text = R"(
+[case]
+dimension = 2
+end_time = 1.0
+[fluid]
+sound_speed = 30.0
+[sph]
+dp = 0.1
+[[geometry]]
+shape = "box"
+kind = "wall"
+min = [0.0, 0.0]
+max = [1.0, 1.0]
+fill = "hollow"
+open = ["+y"]
+)" + wall_keys + R"(
+[[geometry]]
+shape = "box"
+kind = "fluid"
+min = [0.0, 0.0]
+max = [1.0, 0.5]
+)" + fluid_keys;
+  return text.c_str();
+}
+}  // namespace
+
+TEST(Geometry, JitterMovesFluidOnlyWithinItsBoundAndRepeats) {
+  const auto plain = build_particles<2>(read_case_text(jitter_case(""), "j.toml"));
+  const auto a = build_particles<2>(read_case_text(jitter_case("jitter = 0.1\n"), "j.toml"));
+  const auto b = build_particles<2>(read_case_text(jitter_case("jitter = 0.1\n"), "j.toml"));
+  const auto other = build_particles<2>(read_case_text(jitter_case("jitter = 0.1\nseed = 7\n"), "j.toml"));
+  ASSERT_EQ(a.size(), plain.size());
+  ASSERT_EQ(other.size(), plain.size());
+  double largest = 0, mean = 0, differs = 0;
+  std::size_t fluid = 0;
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    for (int d = 0; d < 2; ++d) {
+      EXPECT_EQ(a.pos[i][d], b.pos[i][d]) << i;  // the same seed, the same positions
+      const double off = double(a.pos[i][d]) - double(plain.pos[i][d]);
+      if (!plain.is_fluid(i)) {
+        EXPECT_EQ(off, 0.0) << "wall particle " << i << " moved";
+        continue;
+      }
+      largest = std::max(largest, std::fabs(off));
+      mean += off;
+      differs += a.pos[i][d] != other.pos[i][d];
+    }
+    fluid += plain.is_fluid(i);
+  }
+  ASSERT_EQ(fluid, 50u);
+  EXPECT_LE(largest, 0.1 * 0.1 * (1 + 1e-6));
+  EXPECT_GT(largest, 0.5 * 0.1 * 0.1);  // of 100 uniform draws the largest is near the bound
+  EXPECT_LT(std::fabs(mean / 100), 0.1 * 0.1 * 0.3);  // centred: mean of 100 draws, 5 standard deviations
+  EXPECT_GT(differs, 95);                               // another seed moves every particle elsewhere
+}
+
+TEST(Geometry, JitterKeysAreRefusedWhereTheyDoNotApply) {
+  const auto message = [](const std::string& text) {
+    try {
+      read_case_text(text, "j.toml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message(jitter_case("seed = 3\n")).find("applies with a jitter above 0 only"), std::string::npos);
+  EXPECT_NE(message(jitter_case("jitter = 0.3\n")).find("at most 0.25"), std::string::npos);
+  EXPECT_NE(message(jitter_case("jitter = -0.1\n")).find("geometry[1].jitter"), std::string::npos);
+  EXPECT_NE(message(jitter_case("", "jitter = 0.1\n")).find("does not apply to a wall"), std::string::npos);
 }

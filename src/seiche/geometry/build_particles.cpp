@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 
 #include "seiche/geometry/lattice_fill.hpp"
@@ -11,6 +12,22 @@
 #include "seiche/physics/eos_tait.hpp"
 
 namespace seiche {
+
+namespace {
+
+// A uniform number in [-1, 1) from (seed, particle, axis): SplitMix64 (Steele, Lea & Flood 2014)
+// of the three mixed together, so that a particle's jitter does not depend on the order in which
+// particles are made, the thread count or the standard library.
+double jitter_unit(long long seed, std::size_t particle, int axis) {
+  std::uint64_t z = static_cast<std::uint64_t>(seed) * 0x9E3779B97F4A7C15ull + particle * 4 + static_cast<std::uint64_t>(axis);
+  z += 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return double(z >> 11) * 0x1.0p-52 - 1.0;  // 53 bits: [0, 2) - 1
+}
+
+}  // namespace
 
 template <int D>
 ParticleSet<D> build_particles(const CaseSpec& c) {
@@ -55,7 +72,10 @@ ParticleSet<D> build_particles(const CaseSpec& c) {
   std::size_t nfluid = 0;
   for (std::size_t i = 0; i < lat.x.size(); ++i) {
     const GeometryBlock& g = c.geometry[lat.block[i]];
-    const Vec<D> x = lat.x[i].template cast<real>();
+    Vec<D> x = lat.x[i].template cast<real>();
+    if (g.kind == BlockKind::Fluid && g.jitter > 0)
+      for (int d = 0; d < D; ++d)
+        x[d] = static_cast<real>(lat.x[i][d] + g.jitter * c.dp * jitter_unit(g.seed, i, d));
     const auto grp = static_cast<std::uint16_t>(lat.block[i]);
     if (g.kind == BlockKind::Fluid) {
       const BlockFields& f = fields[lat.block[i]];

@@ -31,6 +31,8 @@ struct GeometryBlock {
   std::string velocity_expr[3];                      // fluid: components given as expressions of x, y, z, or empty
   std::string pressure_expr;                         // fluid: initial pressure above p_b (an expression), or empty
   bool hydrostatic = true;                           // fluid: initial hydrostatic pressure
+  double jitter = 0;                                 // fluid: random displacement of each particle, at most jitter dp per axis
+  long long seed = 1;                                // fluid: the jitter's seed
   MotionSpec motion;                                 // wall: prescribed motion
   std::string key;                                   // "geometry[i]", for messages
 };

@@ -460,7 +460,12 @@ void read_geometry(Reader& r, CaseSpec& c) {
       g.hydrostatic = r.boolean_or(p + "hydrostatic", !pressure);
       if (pressure && g.hydrostatic)
         r.fail(p + "hydrostatic", "cannot be true with a pressure given: the block's initial pressure is its pressure key");
-      allowed.insert({"velocity", "pressure", "hydrostatic"});
+      g.jitter = r.real_or(p + "jitter", 0.0);
+      if (g.jitter > 0)
+        g.seed = r.integer_or(p + "seed", 1);
+      else if (r.has(p + "seed"))
+        r.fail(p + "seed", "applies with a jitter above 0 only");
+      allowed.insert({"velocity", "pressure", "hydrostatic", "jitter", "seed"});
     }
     if (g.kind == BlockKind::Wall) {
       allowed.insert("motion");

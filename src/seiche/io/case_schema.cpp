@@ -274,6 +274,14 @@ std::vector<KeySpec> make_schema() {
                   "(density from the state equation); in place of the hydrostatic pressure, so hydrostatic is then false."));
   s.push_back(key("geometry[].hydrostatic", VT::Boolean, "true (false when pressure is given)", "",
                   "Fluid blocks: start from hydrostatic pressure below the block's highest particle (density from the state equation)."));
+  s.push_back(nonnegative(key("geometry[].jitter", VT::Real, "0", "dp",
+                              "Fluid blocks: each particle is moved off its lattice site by a random amount of at most "
+                              "jitter dp along each axis (uniform, the same for a given seed on every machine and thread "
+                              "count). A tiny jitter (1e-6) measures how far a result depends on round-off: runs that differ "
+                              "only in the seed differ as runs on different commits or compilers may "
+                              "(scripts/roundoff-scatter.sh).")));
+  s.back().at_most = 0.25;
+  s.push_back(nonnegative(key("geometry[].seed", VT::Integer, "1", "-", "Fluid blocks with a jitter: its random seed.")));
   s.push_back(choices(key("geometry[].motion.type", VT::String, "none", "",
                           "Wall blocks: prescribed motion: `none`, `linear` (translation at constant velocity), `sinusoidal` "
                           "(d(t) = A [sin(2 pi f (t - t0) + phase) - sin(phase)]) or `sliding` (the wall stays in place but "

@@ -253,6 +253,27 @@ void run_re(const Context& ctx, CaseReport& rep, int re, const Formulation& fm) 
   rep.figure(fv);
   rep.figure(fk);
 
+  // How much of the finest level's deviation is round-off: the same run with the fluid's initial
+  // positions moved by at most 1e-6 dp (geometry[].jitter), two seeds. A change of the code that
+  // only reorders floating-point sums moves the result as much (full runs; not ISPH, whose finest
+  // run takes half an hour).
+  if (re == 100 && !ctx.quick && fm.key != "isph") {
+    const int n = ns.back();
+    std::string runs;
+    for (int seed : {1, 2}) {
+      ctx.note(rep.name, fmt::format("{}Re = 100 at L/dp = {}, initial positions jittered by 1e-6 dp (seed {}) ...", who, n, seed));
+      std::vector<Override> jittered = ov_fm;
+      jittered.insert(jittered.end(), {{"geometry[2].jitter", 1e-6}, {"geometry[2].seed", static_cast<long long>(seed)}});
+      const CavityRun r = run_level(ctx, file, n, g, jittered);
+      runs += fmt::format("{}seed {}: largest deviation {} of U, L2 {} ({} steps)", runs.empty() ? "" : "; ", seed,
+                          fmt_pct(r.level.err.linf), fmt_pct(r.level.err.l2), r.level.steps);
+    }
+    rep.text(fmt::format("Round-off scatter at {}: the same run with the fluid's initial positions moved by at most 1e-6 dp "
+                         "(`geometry[2].jitter = 1e-6`, seeds 1 and 2): {}. Unmoved: {} of U, L2 {} ({} steps).\n",
+                         levels.back().label, runs, fmt_pct(levels.back().err.linf), fmt_pct(levels.back().err.l2),
+                         levels.back().steps));
+  }
+
   // What was tried at Re = 100: kernel, background pressure and density diffusion, each changed
   // alone at L/dp = 50 (L/dp = 20 in a quick run), beside the case file's.
   if (re == 100 && fm.primary()) {
