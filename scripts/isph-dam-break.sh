@@ -12,20 +12,7 @@ bin=$PWD/build/release/bin/seiche
 out=$(mktemp -d)
 for run in consistent morris morris_guard; do
   lap=${run%_guard}
-  /usr/bin/python3 - "$out/$run.toml" "$lap" "$run" <<'PY'
-import re, sys
-t = open('validation/cases/dam_break_lobovsky_2d.toml').read()
-t = t.replace('[sph]\n', '[sph]\nscheme = "isph"\n', 1)
-t = re.sub(r'\ndp = [0-9.e-]+', '\ndp = 0.01', t, count=1)            # H/dp = 30
-t = re.sub(r'density_diffusion = "[a-z_]+"', 'density_diffusion = "none"', t)
-t = re.sub(r'\n(delta|alpha|integrator|cfl) = [^\n]*', '', t)
-t = t.replace('viscosity = "artificial"', 'viscosity = "laminar"')
-t = t.replace('frame_interval = 0.02', 'frame_interval = 0.01')
-t += f'\n[isph]\nlaplacian = "{sys.argv[2]}"\n\n[shifting]\nmodel = "lind"\n'
-if sys.argv[3].endswith('_guard'):
-    t = t.replace('[walls]\n', '[walls]\nguard = "lennard_jones"\n', 1)
-open(sys.argv[1], 'w').write(t)
-PY
+  scripts/isph_case.py dam "$out/$run.toml" --laplacian "$lap" --frame-interval 0.01 $([ "$run" != "$lap" ] && echo --guard)
   echo "== isph.laplacian = \"$lap\"$([ "$run" != "$lap" ] && echo ', walls.guard = "lennard_jones"')"
   "$bin" run "$out/$run.toml" -o "$out/$run" --threads "$threads" > "$out/$run.log" 2>&1 || true
   grep -E "^error" "$out/$run.log" | cut -c1-160 || echo "reached the end time"

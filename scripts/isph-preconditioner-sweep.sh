@@ -14,40 +14,13 @@ threads=${1:-2}
 bin=$PWD/build/release/bin/seiche
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-make_case() {  # case(cavity|dam) preconditioner-setting(jacobi | DROP,FILL) file
-  /usr/bin/python3 - "$@" <<'PY'
-import re, sys
-case, setting, path = sys.argv[1:4]
-if case == 'cavity':
-    t = open('validation/cases/cavity_re100.toml').read()
-    t = t.replace('density_diffusion = "molteni"', 'density_diffusion = "none"\nscheme = "isph"').replace('delta = 0.1\n', '')
-    t = t.replace('kernel = "wendland_c4"', 'kernel = "wendland_c2"').replace('h_over_dp = 2.0', 'h_over_dp = 1.5')
-    t = t.replace('dp = 0.02', 'dp = 0.01')
-    t = t.replace('min = [-0.08, 1.0]', 'min = [-0.03, 1.0]').replace('max = [1.08, 1.08]', 'max = [1.03, 1.03]')  # lid 3 dp
-else:
-    t = open('validation/cases/dam_break_lobovsky_2d.toml').read()
-    t = t.replace('[sph]\n', '[sph]\nscheme = "isph"\n', 1)
-    t = re.sub(r'\ndp = [0-9.e-]+', '\ndp = 0.01', t, count=1)            # H/dp = 30
-    t = re.sub(r'density_diffusion = "[a-z_]+"', 'density_diffusion = "none"', t)
-    t = re.sub(r'\n(delta|alpha|integrator|cfl) = [^\n]*', '', t)
-    t = t.replace('viscosity = "artificial"', 'viscosity = "laminar"')
-t = t.replace('[walls]\n', '[walls]\nguard = "lennard_jones"\n', 1)
-if setting == 'jacobi':
-    t += '\n[isph]\npreconditioner = "jacobi"\n'
-else:
-    drop, fill = setting.split(',')
-    t += f'\n[isph]\nilut_drop_tolerance = {drop}\nilut_fill_factor = {fill}\n'
-t += '\n[shifting]\nmodel = "lind"\n'
-open(path, 'w').write(t)
-PY
-}
 for case in cavity dam; do
   end=$([ "$case" = cavity ] && echo 0.1 || echo 0.3)
   echo "== $case (to t = $end s, $threads threads)"
   printf "%-22s %8s %6s %10s %9s\n" "preconditioner" "wall (s)" "steps" "iter mean" "iter max"
   for setting in 1e-4,10 1e-3,5 1e-3,2 1e-2,2 1e-2,1 jacobi; do
     name="$case-${setting/,/_}"
-    make_case "$case" "$setting" "$out/$name.toml"
+    scripts/isph_case.py "$case" "$out/$name.toml" --guard --preconditioner "$setting"
     s=$(date +%s.%N)
     "$bin" run "$out/$name.toml" -o "$out/$name" --threads "$threads" --end-time "$end" -q > "$out/$name.log" 2>&1 \
       || { echo "$setting: failed: $(grep -m1 error "$out/$name.log" | cut -c1-120)"; continue; }

@@ -1,0 +1,52 @@
+#!/usr/bin/python3
+"""Writes an ISPH case file made from a validation case with the validation report's ISPH keys
+(laminar viscosity, no density diffusion, Lind shifting, the ISPH default CFL), for the scripts
+that measure ISPH outside `seiche validate` (isph-dam-break.sh, isph-preconditioner-sweep.sh).
+
+  scripts/isph_case.py cavity OUT.toml   the Re = 100 cavity at L/dp = 100, Wendland C2 at
+                                         h = 1.5 dp, the lid 3 dp thick over the side walls
+  scripts/isph_case.py dam OUT.toml      the Lobovsky dam break at H/dp = 30
+options: --guard (walls.guard = "lennard_jones"), --laplacian NAME, --preconditioner jacobi|DROP,FILL,
+         --frame-interval SECONDS
+Run from the repository root."""
+import argparse
+import re
+
+ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+ap.add_argument('case', choices=['cavity', 'dam'])
+ap.add_argument('out')
+ap.add_argument('--guard', action='store_true')
+ap.add_argument('--laplacian')
+ap.add_argument('--preconditioner')
+ap.add_argument('--frame-interval')
+a = ap.parse_args()
+
+if a.case == 'cavity':
+    t = open('validation/cases/cavity_re100.toml').read()
+    t = t.replace('density_diffusion = "molteni"', 'density_diffusion = "none"\nscheme = "isph"').replace('delta = 0.1\n', '')
+    t = t.replace('kernel = "wendland_c4"', 'kernel = "wendland_c2"').replace('h_over_dp = 2.0', 'h_over_dp = 1.5')
+    t = t.replace('dp = 0.02', 'dp = 0.01')
+    t = t.replace('min = [-0.08, 1.0]', 'min = [-0.03, 1.0]').replace('max = [1.08, 1.08]', 'max = [1.03, 1.03]')
+else:
+    t = open('validation/cases/dam_break_lobovsky_2d.toml').read()
+    t = t.replace('[sph]\n', '[sph]\nscheme = "isph"\n', 1)
+    t = re.sub(r'\ndp = [0-9.e-]+', '\ndp = 0.01', t, count=1)  # H/dp = 30
+    t = re.sub(r'density_diffusion = "[a-z_]+"', 'density_diffusion = "none"', t)
+    t = re.sub(r'\n(delta|alpha|integrator|cfl) = [^\n]*', '', t)
+    t = t.replace('viscosity = "artificial"', 'viscosity = "laminar"')
+if a.frame_interval:
+    t = re.sub(r'frame_interval = [0-9.e-]+', f'frame_interval = {a.frame_interval}', t)
+if a.guard:
+    t = t.replace('[walls]\n', '[walls]\nguard = "lennard_jones"\n', 1)
+isph = []
+if a.laplacian:
+    isph.append(f'laplacian = "{a.laplacian}"')
+if a.preconditioner == 'jacobi':
+    isph.append('preconditioner = "jacobi"')
+elif a.preconditioner:
+    drop, fill = a.preconditioner.split(',')
+    isph += [f'ilut_drop_tolerance = {drop}', f'ilut_fill_factor = {fill}']
+if isph:
+    t += '\n[isph]\n' + '\n'.join(isph) + '\n'
+t += '\n[shifting]\nmodel = "lind"\n'
+open(a.out, 'w').write(t)
