@@ -174,7 +174,7 @@ TEST(Geometry, JitterMovesFluidOnlyWithinItsBoundAndRepeats) {
     fluid += plain.is_fluid(i);
   }
   ASSERT_EQ(fluid, 50u);
-  EXPECT_LE(largest, 0.1 * 0.1 * (1 + 1e-6));
+  EXPECT_LE(largest, 0.1 * 0.1 + 1e-6);  // the bound, and the rounding of a single-precision position
   EXPECT_GT(largest, 0.5 * 0.1 * 0.1);  // of 100 uniform draws the largest is near the bound
   EXPECT_LT(std::fabs(mean / 100), 0.1 * 0.1 * 0.3);  // centred: mean of 100 draws, 5 standard deviations
   EXPECT_GT(differs, 95);                               // another seed moves every particle elsewhere

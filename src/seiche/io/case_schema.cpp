@@ -278,8 +278,8 @@ std::vector<KeySpec> make_schema() {
                               "Fluid blocks: each particle is moved off its lattice site by a random amount of at most "
                               "jitter dp along each axis (uniform, the same for a given seed on every machine and thread "
                               "count). A tiny jitter (1e-6) measures how far a result depends on round-off: runs that differ "
-                              "only in the seed differ as runs on different commits or compilers may "
-                              "(scripts/roundoff-scatter.sh).")));
+                              "only in the seed differ as runs on different commits or compilers may (the cavity section of "
+                              "docs/validation.md measures its scatter so).")));
   s.back().at_most = 0.25;
   s.push_back(nonnegative(key("geometry[].seed", VT::Integer, "1", "-", "Fluid blocks with a jitter: its random seed.")));
   s.push_back(choices(key("geometry[].motion.type", VT::String, "none", "",
