@@ -6,6 +6,7 @@
 #include <random>
 #include <set>
 
+#include "seiche/neighbors/neighbor_buffer.hpp"
 #include "seiche/neighbors/neighbor_loop.hpp"
 #include "test_lattice.hpp"
 
@@ -56,6 +57,42 @@ void compare_with_brute_force(int n_side, double box, double support, bool perio
       via_cells.insert({ps.id[a], ps.id[b]});
     });
   });
+  // The vectorised filter of the pair passes (neighbors/neighbor_buffer.hpp; AVX-512, AVX2 or
+  // scalar, as compiled) gives the candidates within the support in range order, with their
+  // offsets and squared distances.
+  std::vector<real> soa[D];
+  const real* X[D];
+  for (int d = 0; d < D; ++d) {
+    for (const auto& x : ps.pos) soa[d].push_back(x[d]);
+    X[d] = soa[d].data();
+  }
+  NeighborBuffer<D> buf;
+  std::size_t listed = 0;
+  NeighborRange<D> R[CellList<D>::max_ranges];
+  for (std::size_t a = 0; a < ps.size(); ++a) {
+    const int nr = cells.neighbor_ranges(cells.cell_of(ps.pos[a]), R);
+    real xa[D];
+    for (int d = 0; d < D; ++d) xa[d] = ps.pos[a][d];
+    collect_neighbors<D>(X, xa, R, nr, s2, buf);
+    std::uint32_t k = 0;
+    for (int r = 0; r < nr; ++r)
+      for (std::uint32_t b = R[r].begin; b < R[r].end; ++b) {
+        real dx[D], q = 0;
+        for (int d = 0; d < D; ++d) {
+          dx[d] = xa[d] - R[r].shift[d] - X[d][b];
+          q += dx[d] * dx[d];
+        }
+        if (!(q < s2)) continue;
+        ASSERT_LT(k, buf.n) << "particle " << a;
+        ASSERT_EQ(buf.idx[k], static_cast<std::int32_t>(b)) << "particle " << a << ", entry " << k;
+        EXPECT_NEAR(buf.r2[k], q, 1e-6 * s2);
+        for (int d = 0; d < D; ++d) EXPECT_NEAR(buf.dx[d][k], dx[d], 1e-6);
+        ++k;
+      }
+    ASSERT_EQ(k, buf.n) << "particle " << a;
+    listed += k;
+  }
+  EXPECT_EQ(listed, via_cells.size());
   for (std::size_t a = 0; a < ps.size(); ++a)
     for (std::size_t b = 0; b < ps.size(); ++b) {
       Vec<D> dx = ps.pos[a] - ps.pos[b];

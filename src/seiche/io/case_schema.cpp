@@ -125,7 +125,7 @@ std::vector<KeySpec> make_schema() {
   s.push_back(choices(key("isph.preconditioner", VT::String, "ilut", "",
                           "Preconditioner: `ilut` (incomplete LU with threshold, Saad 1994; its factorisation and triangular solves run on one "
                           "thread) or `jacobi` (diagonal: more iterations, each on every thread; in 2-D on 2 threads the faster of "
-                          "the two, docs/performance.md)."),
+                          "the two, but BiCGSTAB with it broke down in the cavity at L/dp = 50, docs/performance.md)."),
                       {"ilut", "jacobi"}));
   s.push_back(choices(key("isph.laplacian", VT::String, "consistent", "",
                           "Laplacian of the pressure Poisson equation: `morris` (seed eq. 10 as it stands) or `consistent` "

@@ -142,13 +142,12 @@ void run_re(const Context& ctx, CaseReport& rep, int re, const Formulation& fm) 
   // The formulation's keys; ISPH keeps Wendland C2 at h = 1.5 dp in place of the Re = 100 case
   // file's Wendland C4 at 2 dp: it reached 1.82 % at L/dp = 50 with them, and a wider kernel makes
   // its L/dp = 100 solve (about an hour on 2 cores) denser still. The C4 runs are tried below.
-  // And the Jacobi preconditioner: at L/dp = 100 a step costs a third of what it does with the
-  // default incomplete LU on 2 threads (scripts/isph-preconditioner-sweep.sh, docs/performance.md).
+  // (The Jacobi preconditioner costs a third of the default incomplete LU's per step at L/dp = 100
+  // on 2 threads, docs/performance.md, but its BiCGSTAB broke down at L/dp = 50, t = 6.68 s, with a
+  // residual of NaN: the default is kept.)
   std::vector<Override> ov_fm = fm.overrides;
   if (fm.key == "isph" && re == 100)
-    ov_fm.insert(ov_fm.end(), {{"sph.kernel", std::string("wendland_c2")},
-                               {"sph.h_over_dp", 1.5},
-                               {"isph.preconditioner", std::string("jacobi")}});
+    ov_fm.insert(ov_fm.end(), {{"sph.kernel", std::string("wendland_c2")}, {"sph.h_over_dp", 1.5}});
   // Riemann SPH and ISPH take the Lennard-Jones wall guard (walls.guard, boundaries/wall_guard.hpp):
   // without it their fluid passes into the right wall below the lid, where the lid drags it into
   // the corner (Riemann SPH lost 270 particles over the three levels, ISPH stopped at L/dp = 100;
