@@ -95,8 +95,8 @@ TEST(Geometry, HollowInsideShell) {
   EXPECT_EQ(f.x.size(), 100u - 36u);
 }
 
-TEST(Geometry, HydrostaticInitialState) {
-  const char* text = R"(
+// The case text the case-file tests below start from: 2-D, dp = 0.1 m.
+const std::string kCaseHeader = R"(
 [case]
 dimension = 2
 end_time = 1.0
@@ -104,7 +104,10 @@ end_time = 1.0
 sound_speed = 30.0
 [sph]
 dp = 0.1
-[[geometry]]
+)";
+
+TEST(Geometry, HydrostaticInitialState) {
+  const std::string text = kCaseHeader + R"([[geometry]]
 shape = "box"
 kind = "fluid"
 min = [0.0, 0.0]
@@ -124,15 +127,7 @@ max = [1.0, 2.0]
 namespace {
 const char* jitter_case(const std::string& fluid_keys, const std::string& wall_keys = "") {
   static std::string text;
-  text = R"(
-[case]
-dimension = 2
-end_time = 1.0
-[fluid]
-sound_speed = 30.0
-[sph]
-dp = 0.1
-[[geometry]]
+  text = kCaseHeader + R"([[geometry]]
 shape = "box"
 kind = "wall"
 min = [0.0, 0.0]
