@@ -46,7 +46,8 @@ seiche_test(physics_tests physics
   physics/compensated_sums_test.cpp
   physics/repulsive_wall_test.cpp
   physics/riemann_still_water_test.cpp
-  physics/pair_counts_test.cpp)
+  physics/pair_counts_test.cpp
+  physics/symmetric_pairs_test.cpp)
 
 add_subdirectory(cli)
 add_subdirectory(validation)

@@ -1,13 +1,16 @@
-// The pair counts that `seiche bench` reports (neighbours in the support and candidates tested
-// per particle, docs/performance.md) are those of the pass: checked against the cell ranges and a
-// brute-force count of the pairs within the support, at the state the first evaluation saw.
+// The pair counts that `seiche bench` reports (neighbours in the support, candidates tested and
+// pair evaluations per particle, docs/performance.md) are those of the pass: checked against the
+// cell ranges and a brute-force count of the pairs within the support, at the state the first
+// evaluation saw.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <atomic>
 #include <cstdint>
 
 #include "physics_util.hpp"
 #include "seiche/kernels/kernel.hpp"
+#include "seiche/neighbors/neighbor_loop.hpp"
 #include "seiche/run/simulation.hpp"
 
 using namespace seiche;
@@ -32,16 +35,40 @@ TEST(PairCounts, FirstEvaluationCountsEveryCandidateAndNeighbour) {
   ASSERT_LT(n, 5000u);  // the coarse spacing took
   EXPECT_EQ(counts.particles, double(n));  // one pass over every particle, walls included
 
-  std::uint64_t candidates = 0;
+  // The pass evaluates each pair within a tile once (for_each_particle_half): its candidates are
+  // those of each particle's `half` and `full` ranges, and its evaluations the pairs within the
+  // support among them.
+  const double h = c.h > 0 ? c.h : c.h_over_dp * c.dp;
+  const double s2 = std::pow(double(kernel_support_factor(c.kernel)) * h, 2);
+  std::atomic<std::uint64_t> candidates{0}, evaluations{0};
+  for_each_particle_half(cells, true, [&](std::uint32_t a, const NeighborRange<2>* H, int nh, const NeighborRange<2>* F,
+                                          int nf) {
+    std::uint64_t cand = 0, eval = 0;
+    auto scan = [&](const NeighborRange<2>* R, int nr) {
+      for (int r = 0; r < nr; ++r)
+        for (std::uint32_t b = R[r].begin; b < R[r].end; ++b) {
+          ++cand;
+          double r2 = 0;
+          for (int d = 0; d < 2; ++d) r2 += std::pow(double(ps.pos[a][d]) - double(ps.pos[b][d]) - double(R[r].shift[d]), 2);
+          eval += r2 < s2;
+        }
+    };
+    scan(H, nh);
+    scan(F, nf);
+    candidates += cand;
+    evaluations += eval;
+  });
+  EXPECT_EQ(counts.candidates, double(candidates.load()));
+  EXPECT_EQ(counts.evaluations, double(evaluations.load()));
+  std::uint64_t all_candidates = 0;  // those of the whole stencil, which the symmetric split halves
   NeighborRange<2> R[CellList<2>::max_ranges];
   for (std::size_t a = 0; a < n; ++a) {
     const int nr = cells.neighbor_ranges(cells.cell_of(ps.pos[a]), R);
-    for (int r = 0; r < nr; ++r) candidates += R[r].end - R[r].begin;
+    for (int r = 0; r < nr; ++r) all_candidates += R[r].end - R[r].begin;
   }
-  EXPECT_EQ(counts.candidates, double(candidates));
+  EXPECT_LT(counts.candidates, 0.6 * double(all_candidates));
+  EXPECT_GT(counts.candidates, 0.45 * double(all_candidates));
 
-  const double h = c.h > 0 ? c.h : c.h_over_dp * c.dp;
-  const double s2 = std::pow(double(kernel_support_factor(c.kernel)) * h, 2);
   std::uint64_t inside = 0, maybe = 0;
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t b = 0; b < n; ++b) {
@@ -53,4 +80,6 @@ TEST(PairCounts, FirstEvaluationCountsEveryCandidateAndNeighbour) {
   ASSERT_EQ(inside, maybe);  // no pair within 1e-5 of the support's edge
   EXPECT_EQ(counts.neighbors, double(inside));
   EXPECT_GT(counts.neighbors, 10.0 * double(n));  // about 21 per particle in the bulk
+  // Each pair of a tile evaluated once: about half as many evaluations as neighbours.
+  EXPECT_LT(counts.evaluations, 0.6 * counts.neighbors);
 }

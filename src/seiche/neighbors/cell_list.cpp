@@ -159,6 +159,76 @@ int CellList<D>::neighbor_ranges(int c, NeighborRange<D>* out) const {
   return count;
 }
 
+template <int D>
+typename CellList<D>::Split CellList<D>::split_neighbor_ranges(int c, const int tlo[D], const int thi[D],
+                                                               NeighborRange<D>* half, NeighborRange<D>* full) const {
+  int idx[D];
+  coords(c, idx);
+  Split s;
+  const int k = reach_, w = 2 * k + 1;
+  const int rows = D == 2 ? w : w * w;
+  for (int r = 0; r < rows; ++r) {
+    int off[D];
+    off[0] = 0;
+    off[1] = r % w - k;
+    if constexpr (D == 3) off[2] = r / w - k;
+    Vec<D> shift = Vec<D>::zero();
+    int row_base = 0, stride = n_[0];
+    bool valid = true, inside = true;
+    for (int d = 1; d < D; ++d) {
+      int j = idx[d] + off[d];
+      if (j < 0 || j >= n_[d]) {
+        if (!periodic_[d]) {
+          valid = false;
+          break;
+        }
+        const double L = hi_[d] - lo_[d];
+        if (j < 0) {
+          j += n_[d];
+          shift[d] = static_cast<real>(-L);
+        } else {
+          j -= n_[d];
+          shift[d] = static_cast<real>(L);
+        }
+        inside = false;  // a wrapped pair: both sides evaluate it
+      }
+      inside = inside && j >= tlo[d] && j < thi[d];
+      row_base += j * stride;
+      stride *= n_[d];
+    }
+    if (!valid) continue;
+    int dir = 0;  // the row's place in the sorted order: after c's row (1), c's row (0), before (-1)
+    for (int d = D - 1; d >= 1 && dir == 0; --d)
+      if (off[d] != 0) dir = off[d] > 0 ? 1 : -1;
+    auto emit = [&](NeighborRange<D>* out, int& count, int a, int b, real sx) {
+      if (a > b || start_[row_base + a] == start_[row_base + b + 1]) return;  // no cell, or no particle
+      NeighborRange<D>& nr = out[count++];
+      nr.begin = start_[row_base + a];
+      nr.end = start_[row_base + b + 1];
+      nr.shift = shift;
+      nr.shift[0] = sx;
+    };
+    const int x0 = idx[0] - k, x1 = idx[0] + k;
+    const int lo = std::max(x0, 0), hi = std::min(x1, n_[0] - 1);
+    inside = inside && thi[0] > tlo[0];
+    if (!inside) {
+      emit(full, s.full, lo, hi, real(0));
+    } else {
+      emit(full, s.full, lo, std::min(hi, tlo[0] - 1), real(0));
+      emit(full, s.full, std::max(lo, thi[0]), hi, real(0));
+      const int in0 = std::max(lo, tlo[0]), in1 = std::min(hi, thi[0] - 1);
+      if (dir > 0) emit(half, s.half, in0, in1, real(0));
+      else if (dir == 0) emit(half, s.half, std::max(in0, idx[0] + 1), in1, real(0));
+    }
+    if (periodic_[0]) {
+      const double L = hi_[0] - lo_[0];
+      if (x0 < 0) emit(full, s.full, n_[0] + x0, n_[0] - 1, static_cast<real>(-L));
+      if (x1 >= n_[0]) emit(full, s.full, 0, x1 - n_[0], static_cast<real>(L));
+    }
+  }
+  return s;
+}
+
 template class CellList<2>;
 template class CellList<3>;
 

@@ -49,6 +49,27 @@ class CellList {
   // The index ranges of the particles in cell c and its 3^D - 1 neighbours. Returns the count.
   int neighbor_ranges(int c, NeighborRange<D>* out) const;
 
+  // The same ranges split for a pass that evaluates each pair of a block of cells once (Newton's
+  // third law), for cell c inside the block of cells [lo, hi) (cell coordinates per axis):
+  // `half` gets the cells of the block that follow c in the sorted order (a positive offset,
+  // last axis first), `full` the cells outside the block or reached through a periodic wrap.
+  // Cells of the block that precede c are in neither (their particles take the pair), nor is c
+  // itself: a particle's partners in its own cell are those after it (half) and before it
+  // (taken by them). Each pair of particles is then in exactly one `half` list or in the `full`
+  // lists of both. An empty block (lo = hi) puts every cell, c included, in `full`.
+  struct Split {
+    int half = 0, full = 0;
+  };
+  Split split_neighbor_ranges(int c, const int lo[D], const int hi[D], NeighborRange<D>* half,
+                              NeighborRange<D>* full) const;
+  // Cell coordinates of cell index c.
+  void coords(int c, int idx[D]) const {
+    for (int d = 0; d < D; ++d) {
+      idx[d] = c % n_[d];
+      c /= n_[d];
+    }
+  }
+
  private:
   Vec<D, double> lo_{}, hi_{};
   double width_[D]{}, inv_width_[D]{};

@@ -40,6 +40,7 @@ struct alignas(128) NeighborBuffer {  // one per thread, on cache lines of its o
   std::vector<std::int32_t> idx;  // signed: lets gathers use 32-bit indices (16 lanes, not 8)
   std::vector<real> dx[D];
   std::vector<real> r2;
+  std::vector<real> share[D + 1];  // a pair-symmetric pass's results for each b, before they are added to b
   std::uint32_t n = 0;
   std::uint32_t candidates = 0;  // particles of the ranges, each tested against the support
 
@@ -49,6 +50,7 @@ struct alignas(128) NeighborBuffer {  // one per thread, on cache lines of its o
     idx.resize(cap);
     r2.resize(cap);
     for (int d = 0; d < D; ++d) dx[d].resize(cap);
+    for (auto& v : share) v.resize(cap);
   }
 };
 

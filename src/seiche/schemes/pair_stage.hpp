@@ -38,20 +38,23 @@ struct PairStage {
 };
 
 // One thread's largest advection speed and its pair counts in a rates pass, on a cache line of
-// its own (against false sharing). The counts are integers: a floating-point sum per particle
-// would be a chain of dependent additions in the pair loop.
+// its own (against false sharing): candidates tested against the support, neighbours within it
+// (pairs a-b seen from a, a itself included), pair evaluations (fewer than the neighbours where a
+// pass evaluates a pair once for both particles) and particles. The counts are integers: a
+// floating-point sum per particle would be a chain of dependent additions in the pair loop.
 struct alignas(64) PassTally {
   real v = 0;
-  std::uint64_t candidates = 0, neighbors = 0, particles = 0;
-  void count(std::uint32_t tested, std::uint32_t within) {
+  std::uint64_t candidates = 0, neighbors = 0, evaluations = 0, particles = 0;
+  void count(std::uint32_t tested, std::uint32_t within, std::uint32_t evaluated, std::uint32_t particle = 1) {
     candidates += tested;
     neighbors += within;
-    particles += 1;
+    evaluations += evaluated;
+    particles += particle;
   }
 };
 
-// Adds the threads' counts to `counts` (a struct with double candidates, neighbors, particles)
-// and returns the largest speed.
+// Adds the threads' counts to `counts` (a struct with double candidates, neighbors, evaluations,
+// particles) and returns the largest speed.
 template <class Counts>
 real reduce_tallies(const std::vector<PassTally>& tallies, Counts& counts) {
   real out = 0;
@@ -59,6 +62,7 @@ real reduce_tallies(const std::vector<PassTally>& tallies, Counts& counts) {
     out = out > t.v ? out : t.v;
     counts.candidates += static_cast<double>(t.candidates);
     counts.neighbors += static_cast<double>(t.neighbors);
+    counts.evaluations += static_cast<double>(t.evaluations);
     counts.particles += static_cast<double>(t.particles);
   }
   return out;

@@ -46,7 +46,7 @@ real pass(const CellList<D>& cells, ParticleSet<D>& ps, const PairStage<D>& st, 
   const real* RHO = st.rho.data();
   const real* P = st.p.data();
   const real* M = st.mass.data();  // signed by kind
-  buffers.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  buffers.resize(std::max(buffers.size(), static_cast<std::size_t>(omp_get_max_threads())));
   std::vector<PassTally> vmax(buffers.size());
 
   for_each_particle(cells, [&](std::uint32_t a, const NeighborRange<D>* R, int nr) {
@@ -80,7 +80,7 @@ real pass(const CellList<D>& cells, ParticleSet<D>& ps, const PairStage<D>& st, 
       return;
     }
     collect_neighbors<D>(Xl, xa, R, nr, k.support2, nb);
-    vmax[static_cast<std::size_t>(omp_get_thread_num())].count(nb.candidates, nb.n);
+    vmax[static_cast<std::size_t>(omp_get_thread_num())].count(nb.candidates, nb.n, nb.n);
     const std::int32_t* IDX = nb.idx.data();
     const real* DX[D];
     for (int d = 0; d < D; ++d) DX[d] = nb.dx[d].data();

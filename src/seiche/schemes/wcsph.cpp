@@ -285,147 +285,255 @@ struct RatesConstants {
   real wall_visc;    // 1: walls exert viscous forces (no-slip), 0: free slip
 };
 
-// The fused pair pass: continuity (12c), pressure gradient (5), viscosity, density diffusion
-// (19) for fluid particles; continuity from the fluid for dynamic boundary particles. For each
-// particle the neighbours within the support are first collected into a dense list; the loop
-// over that list has no branches (fluid-only terms carry the `fluid` flag of b, terms that are
-// off have zero coefficients) and vectorises. With Repulsive walls the continuity and pressure
-// terms are fluid-only too (the walls act by their force, added after this pass).
-template <int D, class K, bool Laminar, bool Antuono, bool Ghost, bool Repulsive, class Counts>
-real rates_pass(const CellList<D>& cells, ParticleSet<D>& ps, const PairStage<D>& st, const K& kern,
-                const RatesConstants& k, const Vec<D>& gravity, bool dbc_walls,
-                std::vector<NeighborBuffer<D>>& buffers, Counts& counts) {
+// The terms of one pair (a, b) with dx = x_a - x_b, u_ab = u_a - u_b, uv the velocity differences
+// the viscous term sees (a - b and b - a; with Adami no-slip walls the wall's side is its ghost
+// velocity), g_ab = g_a + g_b (Antuono's density gradients): continuity (12c), pressure gradient (5),
+// viscosity and density diffusion (19), written once for both particles. a's share is that of
+// a fluid particle (AFluid) or of a dynamic boundary particle (continuity from the fluid); b's
+// share (Both) comes from the same brackets with grad_b W_ba = -grad_a W_ab and the roles of the
+// masses swapped, masked by b's kind: a wall b takes the continuity of the dynamic condition
+// (dbc = 1) or nothing. Fluid-only terms carry the `fluid` flag of the partner; terms that are
+// off have zero coefficients, so the loops that call this have no branches and vectorise.
+template <int D>
+struct PairOut {
+  real dr_a, dr_b, vs;
+  Vec<D> acc_a, acc_b;
+};
+
+template <int D, class K, bool Laminar, bool Antuono, bool Repulsive, bool AFluid, bool Both>
+SEICHE_HD inline PairOut<D> wcsph_pair(const K& kn, const RatesConstants& k, const Vec<D>& grav, real dbc, Vec<D> dx,
+                                       Vec<D> u_ab, Vec<D> uv_ab, Vec<D> uv_ba, Vec<D> g_ab, real r2, real m_a,
+                                       real m_b, real fl_b, real rho_a, real rho_b, real pr2_a, real pr2_b) {
+  PairOut<D> o;
+  const real F = kn.F(std::sqrt(r2));
+  const Vec<D> gW = dx * F;
+  const real fl_a = AFluid ? real(1) : real(0);
+  const real cont_a = continuity_term<D>(m_b, u_ab, gW);
+  o.vs = (AFluid ? real(1) : fl_b) * advection_speed_term(k.h, dot(u_ab, dx), r2, k.eta2);
+  // Density diffusion between fluid particles: rho_b - rho_a less its hydrostatic part, and the same
+  // seen from b (the hydrostatic series is not odd in x, so it is evaluated for each side).
+  const real x = k.x_per_gr * dot(grav, -dx);
+  const real q = r2 * F;
+  const real rho_ba = rho_b - rho_a;
+  if constexpr (AFluid) {
+    const real visc_w = fl_b + (real(1) - fl_b) * k.wall_visc;
+    real dr = cont_a;
+    real f = pressure_gradient_factor(m_b, pr2_a, pr2_b);
+    if constexpr (Repulsive) {
+      dr *= fl_b;
+      f *= fl_b;
+    }
+    Vec<D> lam = Vec<D>::zero();
+    if constexpr (Laminar) {
+      lam = uv_ab * (visc_w * laminar_viscosity_factor(m_b, k.nu, rho_a, rho_b, r2 * F, r2, k.eta2));
+    } else {
+      f += visc_w * artificial_viscosity_factor(m_b, k.alpha, k.h, k.c0, rho_a, rho_b, dot(uv_ab, dx),
+                                                r2, k.eta2);
+    }
+    const real V_b = m_b / rho_b;
+    real diff = diffusion_molteni(k.delta_h_c0, V_b, rho_ba - k.fourtakas * hydrostatic_density_difference_series(x, k.c1, k.c2),
+                                  q, r2, k.eta2);
+    if constexpr (Antuono) diff -= k.delta_h_c0 * V_b * dot(g_ab, gW);
+    o.dr_a = dr + fl_b * diff;
+    o.acc_a = gW * f + lam;
+  } else {
+    o.dr_a = fl_b * cont_a;  // dynamic boundary (Crespo et al. 2007): continuity from the fluid
+    o.acc_a = Vec<D>::zero();
+  }
+  if constexpr (Both) {
+    const real visc_w = AFluid ? real(1) : k.wall_visc;
+    const real cont_b = continuity_term<D>(m_a, u_ab, gW);  // m_a u_ba . grad_b W_ba
+    real dr = cont_b;
+    real f = pressure_gradient_factor(m_a, pr2_b, pr2_a);
+    if constexpr (Repulsive) {
+      dr *= fl_a;
+      f *= fl_a;
+    }
+    Vec<D> lam = Vec<D>::zero();
+    if constexpr (Laminar) {
+      lam = uv_ba * (visc_w * laminar_viscosity_factor(m_a, k.nu, rho_b, rho_a, r2 * F, r2, k.eta2));
+    } else {
+      f += visc_w * artificial_viscosity_factor(m_a, k.alpha, k.h, k.c0, rho_b, rho_a, dot(uv_ba, -dx),
+                                                r2, k.eta2);
+    }
+    if constexpr (AFluid) {
+      const real V_a = m_a / rho_a;
+      real diff = diffusion_molteni(k.delta_h_c0, V_a,
+                                    -rho_ba - k.fourtakas * hydrostatic_density_difference_series(-x, k.c1, k.c2), q,
+                                    r2, k.eta2);
+      if constexpr (Antuono) diff += k.delta_h_c0 * V_a * dot(g_ab, gW);
+      dr += diff;
+    }
+    o.dr_b = fl_b * dr + (real(1) - fl_b) * dbc * fl_a * cont_b;
+    o.acc_b = (gW * -f + lam) * fl_b;
+  } else {
+    o.dr_b = 0;
+    o.acc_b = Vec<D>::zero();
+  }
+  return o;
+}
+
+// What the pair loops read: the stage's arrays and the pass's constants, as local values (read
+// through a closure, GCC re-loads them in every vector lane, gathers, instead of hoisting them).
+template <int D, class K>
+struct RatesView {
+  K kn;
+  RatesConstants k;
+  Vec<D> grav;
+  real dbc;  // 1: wall particles take continuity (dynamic boundaries)
   const real* X[D];
   const real* U[D];
   const real* UV[D];
   const real* G[D];
+  const real *RHO, *PR2, *M;  // M: signed by kind
+};
+
+// a's sums over the pairs of one neighbour list; with Both, b's shares go to nb.share (then
+// added to b by the caller: the loop stays free of scattered read-modify-writes) and the count of
+// partners that take rates (fluid, or walls of the dynamic condition) to `takers`.
+// (A function of its own with every call in it inlined, `flatten`: the loop vectorises only if
+// the pair function and the small vector functions it calls are inlined, and GCC's size limits
+// stop short of that in a translation unit with this many variants of the pass.)
+template <int D, class K, bool Laminar, bool Antuono, bool Ghost, bool Repulsive, bool AFluid, bool Both>
+[[gnu::flatten, gnu::noinline]] void pair_sums(const RatesView<D, K>& view, std::uint32_t a, NeighborBuffer<D>& nb, real& drho_out,
+                      Vec<D>& acc_out, real& vs_out, real& takers) {
+  const K kn = view.kn;
+  const RatesConstants k = view.k;
+  const Vec<D> grav = view.grav;
+  const real dbc = view.dbc;
+  const real* U[D];
+  const real* UV[D];
+  const real* G[D];
   for (int d = 0; d < D; ++d) {
-    X[d] = st.x[d].data();
-    U[d] = st.u[d].data();
-    UV[d] = st.uv[d].empty() ? st.u[d].data() : st.uv[d].data();
-    G[d] = Antuono ? st.g[d].data() : nullptr;
+    U[d] = view.U[d];
+    UV[d] = view.UV[d];
+    G[d] = view.G[d];
   }
-  const real* RHO = st.rho.data();
-  const real* PR2 = st.pr2.data();
-  const real* M = st.mass.data();  // signed by kind
-  buffers.resize(static_cast<std::size_t>(omp_get_max_threads()));
-  std::vector<PassTally> vmax(buffers.size());
-
-  for_each_particle(cells, [&](std::uint32_t a, const NeighborRange<D>* R, int nr) {
-    // Loop constants as local values: read through the closure, GCC re-loads them in every
-    // vector lane (gathers) instead of hoisting them.
-    const K kn = kern;
-    const real h = k.h, eta2 = k.eta2, c0 = k.c0, alpha = k.alpha, nu = k.nu, dhc0 = k.delta_h_c0;
-    const real fourtakas = k.fourtakas, x_per_gr = k.x_per_gr, c1 = k.c1, c2 = k.c2, wall_visc = k.wall_visc;
-    const Vec<D> grav = gravity;
-    const real* Xl[D];
-    const real* Ul[D];
-    const real* UVl[D];
-    const real* Gl[D];
+  const real* const RHO = view.RHO;
+  const real* const PR2 = view.PR2;
+  const real* const M = view.M;
+  const std::int32_t* IDX = nb.idx.data();
+  const real* DX[D];
+  real* SH[D + 1];
+  for (int d = 0; d < D; ++d) DX[d] = nb.dx[d].data();
+  for (int d = 0; d <= D; ++d) SH[d] = nb.share[d].data();
+  const real* R2 = nb.r2.data();
+  const std::uint32_t n = nb.n;
+  real ua[D], uva[D], ga[D];
+  for (int d = 0; d < D; ++d) {
+    ua[d] = U[d][a];
+    uva[d] = UV[d][a];
+    ga[d] = Antuono ? G[d][a] : real(0);
+  }
+  const real rho_a = RHO[a], pr2_a = PR2[a], m_a = staged_mass(M[a]);
+  real drho = 0, vs = 0, acc0 = 0, acc1 = 0, acc2 = 0, tk = 0;
+#pragma omp simd reduction(+ : drho, acc0, acc1, acc2, tk) reduction(max : vs)
+  for (std::uint32_t j = 0; j < n; ++j) {
+    const std::int32_t b = IDX[j];
+    Vec<D> dx, u_ab, uv_ab, uv_ba, g_ab;
+#pragma GCC unroll 3
     for (int d = 0; d < D; ++d) {
-      Xl[d] = X[d];
-      Ul[d] = U[d];
-      UVl[d] = UV[d];
-      Gl[d] = G[d];
+      const real ub = U[d][b];
+      dx[d] = DX[d][j];
+      u_ab[d] = ua[d] - ub;
+      uv_ab[d] = Ghost ? ua[d] - UV[d][b] : u_ab[d];
+      uv_ba[d] = Ghost ? ub - uva[d] : -u_ab[d];
+      g_ab[d] = Antuono ? ga[d] + G[d][b] : real(0);
     }
-    const real* const rho_v = RHO;
-    const real* const pr2_v = PR2;
-    const real* const m_v = M;
-    NeighborBuffer<D>& nb = buffers[static_cast<std::size_t>(omp_get_thread_num())];
-    real xa[D], ua[D], ga[D];
-    for (int d = 0; d < D; ++d) {
-      xa[d] = Xl[d][a];
-      ua[d] = Ul[d][a];
-      ga[d] = Antuono ? Gl[d][a] : real(0);
+    const real ms = M[b], fl_b = staged_fluid(ms);
+    const PairOut<D> o = wcsph_pair<D, K, Laminar, Antuono, Repulsive, AFluid, Both>(
+        kn, k, grav, dbc, dx, u_ab, uv_ab, uv_ba, g_ab, R2[j], m_a, staged_mass(ms), fl_b, rho_a, RHO[b], pr2_a, PR2[b]);
+    drho += o.dr_a;
+    acc0 += o.acc_a[0];
+    acc1 += o.acc_a[1];
+    if constexpr (D == 3) acc2 += o.acc_a[2];
+    vs = smax(vs, o.vs);
+    if constexpr (Both) {
+      for (int d = 0; d < D; ++d) SH[d][j] = o.acc_b[d];
+      SH[D][j] = o.dr_b;
+      tk += fl_b + (real(1) - fl_b) * dbc;
     }
-    const bool a_fluid = staged_fluid(m_v[a]) != real(0);
-    if (!a_fluid && !dbc_walls) {  // walls of the Adami and repulsive conditions take no rates
-      ps.acc[a] = Vec<D>::zero();
-      ps.drho[a] = 0;
-      return;
-    }
-    collect_neighbors<D>(Xl, xa, R, nr, k.support2, nb);
-    vmax[static_cast<std::size_t>(omp_get_thread_num())].count(nb.candidates, nb.n);
-    const std::int32_t* IDX = nb.idx.data();
-    const real* DX[D];
-    for (int d = 0; d < D; ++d) DX[d] = nb.dx[d].data();
-    const real* R2 = nb.r2.data();
-    const std::uint32_t n = nb.n;
+  }
+  takers += tk;
+  drho_out += drho;
+  acc_out[0] += acc0;
+  acc_out[1] += acc1;
+  if constexpr (D == 3) acc_out[2] += acc2;
+  vs_out = smax(vs_out, vs);
+}
 
-    if (!a_fluid) {  // dynamic boundary (Crespo et al. 2007): continuity from the fluid
-      real drho = 0;
-#pragma omp simd reduction(+ : drho)
-      for (std::uint32_t j = 0; j < n; ++j) {
-        const std::int32_t b = IDX[j];
-        Vec<D> dx, u_ab;
-        for (int d = 0; d < D; ++d) {
-          dx[d] = DX[d][j];
-          u_ab[d] = ua[d] - Ul[d][b];
-        }
-        const real ms = m_v[b];
-        drho += staged_fluid(ms) * continuity_term<D>(staged_mass(ms), u_ab, dx * kn.F(std::sqrt(R2[j])));
-      }
-      ps.acc[a] = Vec<D>::zero();
-      ps.drho[a] = drho;
-      return;
-    }
-    const real rho_a = rho_v[a], pr2_a = pr2_v[a];
-    real drho = 0, vs = 0, acc0 = 0, acc1 = 0, acc2 = 0;
-#pragma omp simd reduction(+ : drho, acc0, acc1, acc2) reduction(max : vs)
-    for (std::uint32_t j = 0; j < n; ++j) {
-      const std::int32_t b = IDX[j];
-      Vec<D> dx, u_ab, uv_ab;
-      for (int d = 0; d < D; ++d) {
-        dx[d] = DX[d][j];
-        u_ab[d] = ua[d] - Ul[d][b];
-        uv_ab[d] = Ghost ? ua[d] - UVl[d][b] : u_ab[d];  // Adami no-slip walls: ghost velocity
-      }
-      const real r2 = R2[j];
-      const real F = kn.F(std::sqrt(r2));
-      const Vec<D> gW = dx * F;
-      const real ms = m_v[b], m_b = staged_mass(ms), rho_b = rho_v[b], fl_b = staged_fluid(ms);
-      const real visc_w = fl_b + (real(1) - fl_b) * wall_visc;
+// The fused pair pass: each pair within a tile evaluated once for both particles
+// (for_each_particle_half), pairs across tiles by each side for itself. Fluid particles take
+// all the terms of wcsph_pair; walls of the dynamic condition their continuity; walls of the
+// Adami and repulsive conditions no rates, though their pairs still give the fluid its share.
+// With Repulsive walls the continuity and pressure terms are fluid-only (the walls act by their
+// force, added after this pass).
+template <int D, class K, bool Laminar, bool Antuono, bool Ghost, bool Repulsive, class Counts>
+real rates_pass(const CellList<D>& cells, ParticleSet<D>& ps, const PairStage<D>& st, const K& kern,
+                const RatesConstants& k, const Vec<D>& gravity, bool dbc_walls, bool symmetric,
+                std::vector<NeighborBuffer<D>>& buffers, Counts& counts) {
+  RatesView<D, K> view{kern, k, gravity, dbc_walls ? real(1) : real(0), {}, {}, {}, {}, st.rho.data(), st.pr2.data(),
+                       st.mass.data()};
+  for (int d = 0; d < D; ++d) {
+    view.X[d] = st.x[d].data();
+    view.U[d] = st.u[d].data();
+    view.UV[d] = st.uv[d].empty() ? st.u[d].data() : st.uv[d].data();
+    view.G[d] = Antuono ? st.g[d].data() : nullptr;
+  }
+  const std::size_t np = ps.size();
+  const Vec<D> grav = gravity;
+#pragma omp parallel for schedule(static) if (np >= parallel_min_particles)
+  for (std::size_t i = 0; i < np; ++i) {
+    ps.acc[i] = ps.is_fluid(i) ? grav : Vec<D>::zero();
+    ps.drho[i] = 0;
+  }
+  // Two neighbour lists per thread: the pairs evaluated for both and those for a alone.
+  buffers.resize(std::max(buffers.size(), 2 * static_cast<std::size_t>(omp_get_max_threads())));
+  std::vector<PassTally> tally(static_cast<std::size_t>(omp_get_max_threads()));
 
-      real dr = continuity_term<D>(m_b, u_ab, gW);
-      real f = pressure_gradient_factor(m_b, pr2_a, pr2_v[b]);
-      if constexpr (Repulsive) {
-        dr *= fl_b;
-        f *= fl_b;
-      }
-      vs = smax(vs, advection_speed_term(h, dot(u_ab, dx), r2, eta2));
-      Vec<D> lam = Vec<D>::zero();
-      if constexpr (Laminar) {
-        lam = uv_ab * (visc_w * laminar_viscosity_factor(m_b, nu, rho_a, rho_b, r2 * F, r2, eta2));
-      } else {
-        f += visc_w * artificial_viscosity_factor(m_b, alpha, h, c0, rho_a, rho_b, dot(uv_ab, dx), r2, eta2);
-      }
-      // Density diffusion between fluid particles.
-      const real x = x_per_gr * dot(grav, -dx);
-      const real drho_ba = rho_b - rho_a - fourtakas * hydrostatic_density_difference_series(x, c1, c2);
-      const real V_b = m_b / rho_b;
-      real diff = diffusion_molteni(dhc0, V_b, drho_ba, r2 * F, r2, eta2);
-      if constexpr (Antuono) {
-        Vec<D> gab;
-        for (int d = 0; d < D; ++d) gab[d] = ga[d] + Gl[d][b];
-        diff -= dhc0 * V_b * dot(gab, gW);
-      }
-      dr += fl_b * diff;
-
-      drho += dr;
-      acc0 += gW[0] * f + lam[0];
-      acc1 += gW[1] * f + lam[1];
-      if constexpr (D == 3) acc2 += gW[2] * f + lam[2];
+  for_each_particle_half(cells, symmetric, [&](std::uint32_t a, const NeighborRange<D>* H, int nh,
+                                               const NeighborRange<D>* Fr, int nf) {
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    NeighborBuffer<D>& both = buffers[2 * t];
+    NeighborBuffer<D>& own = buffers[2 * t + 1];
+    real xa[D];
+    for (int d = 0; d < D; ++d) xa[d] = view.X[d][a];
+    const bool a_fluid = staged_fluid(view.M[a]) != real(0);
+    collect_neighbors<D>(view.X, xa, H, nh, k.support2, both);
+    // Walls of the Adami and repulsive conditions take no rates: only their pairs with the
+    // fluid of their own tile, for the fluid's share.
+    const bool own_rates = a_fluid || dbc_walls;
+    if (own_rates) collect_neighbors<D>(view.X, xa, Fr, nf, k.support2, own);
+    else own.n = own.candidates = 0;
+    real drho = 0, vs = 0, takers = 0;
+    Vec<D> acc = Vec<D>::zero();
+    if (a_fluid) {
+      pair_sums<D, K, Laminar, Antuono, Ghost, Repulsive, true, true>(view, a, both, drho, acc, vs, takers);
+      pair_sums<D, K, Laminar, Antuono, Ghost, Repulsive, true, false>(view, a, own, drho, acc, vs, takers);
+    } else {
+      pair_sums<D, K, Laminar, Antuono, Ghost, Repulsive, false, true>(view, a, both, drho, acc, vs, takers);
+      if (own_rates) pair_sums<D, K, Laminar, Antuono, Ghost, Repulsive, false, false>(view, a, own, drho, acc, vs, takers);
     }
-    Vec<D> acc;
-    acc[0] = acc0;
-    acc[1] = acc1;
-    if constexpr (D == 3) acc[2] = acc2;
-    ps.acc[a] = acc + grav;
-    ps.drho[a] = drho;
-    PassTally& m = vmax[static_cast<std::size_t>(omp_get_thread_num())];
-    m.v = std::max(m.v, vs);
+    // Neighbours of the particles that take rates: a's (in `both` and `own`, and a itself, which
+    // is in `own` when nothing is symmetric) and, of each pair in `both`, the partner's.
+    const auto partners = static_cast<std::uint32_t>(takers);
+    const std::uint32_t self = symmetric ? 1u : 0u;
+    if (own_rates) tally[t].count(both.candidates + own.candidates, both.n + own.n + self + partners, both.n + own.n);
+    else tally[t].count(both.candidates, partners, both.n, 0);
+    // b's shares, added one pair at a time (b lies in a's tile: no other thread writes it).
+    const std::int32_t* IDX = both.idx.data();
+    for (std::uint32_t j = 0; j < both.n; ++j) {
+      const auto b = static_cast<std::size_t>(IDX[j]);
+      for (int d = 0; d < D; ++d) ps.acc[b][d] += both.share[d][j];
+      ps.drho[b] += both.share[D][j];
+    }
+    if (own_rates) {
+      ps.acc[a] += acc;
+      ps.drho[a] += drho;
+    }
+    tally[t].v = std::max(tally[t].v, vs);
   });
-  return reduce_tallies(vmax, counts);
+  return reduce_tallies(tally, counts);
 }
 
 template <int D, class K, class Counts>
@@ -454,7 +562,7 @@ real rates_pass(const CellList<D>& cells, ParticleSet<D>& ps, PairStage<D>& st, 
   // removes work from the inner loop).
   auto run = [&](auto lam, auto ant, auto gh, auto rep) {
     return rates_pass<D, K, decltype(lam)::value, decltype(ant)::value, decltype(gh)::value, decltype(rep)::value>(
-        cells, ps, st, kern, k, s.gravity, s.walls == WallKind::Dynamic, buffers, counts);
+        cells, ps, st, kern, k, s.gravity, s.walls == WallKind::Dynamic, s.symmetric_pairs, buffers, counts);
   };
   using T = std::true_type;
   using F = std::false_type;
@@ -504,7 +612,7 @@ TimeStepLimits Wcsph<D>::evaluate(const CellList<D>& cells, ParticleSet<D>& ps, 
       for (std::size_t i = 0; i < n; ++i)
         if (ps.is_fluid(i) || !adami) ps.p[i] = s_.eos.pressure(ps.rho[i]);
     }
-    buffers_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+    buffers_.resize(std::max(buffers_.size(), static_cast<std::size_t>(omp_get_max_threads())));
     {
       ScopedTimer timer(slot(&StageTimes::pairs));
       fill_stage(stage_, ps, adami || riemann, adami && s_.no_slip, antuono);

@@ -51,6 +51,10 @@ struct WcsphSettings {
   RiemannSolverKind riemann_solver = RiemannSolverKind::ZhangLimited;
   real riemann_eta = 3;  // limiter of Zhang et al. (2017), eq. (11)
   bool riemann_hydrostatic_correction = false;  // U*'s pressure jump without rho0 g.(x_a - x_b)
+  // The classic pair pass evaluates each pair within a tile of cells once, for both particles
+  // (neighbors/neighbor_loop.hpp, for_each_particle_half); false: every pair from each side, as
+  // the other passes do (the tests compare the two).
+  bool symmetric_pairs = true;
 
   real support() const { return kernel_support_factor(kernel) * h; }
 
@@ -63,6 +67,7 @@ class Wcsph {
   Wcsph(const WcsphSettings<D>& s, std::vector<Motion<D>> motions);
 
   const WcsphSettings<D>& settings() const { return s_; }
+  const std::vector<Motion<D>>& motions() const { return motions_; }
 
   // Allocates the optional fields this scheme needs.
   void prepare(ParticleSet<D>& ps) const;
@@ -98,10 +103,11 @@ class Wcsph {
   // Where the passes add their wall-clock time (nullptr: not timed).
   void set_timers(StageTimes* t) { times_ = t; }
 
-  // Pairs seen by the rates pass since construction: candidates tested (from the cells) and
-  // neighbours within the support, summed over the particles that compute rates.
+  // Pairs seen by the rates pass since construction: candidates tested (from the cells),
+  // neighbours within the support (each particle's, itself included) and pair evaluations (a pair
+  // evaluated once for both particles counts once), summed over the particles that compute rates.
   struct PairCounts {
-    double candidates = 0, neighbors = 0, particles = 0;
+    double candidates = 0, neighbors = 0, evaluations = 0, particles = 0;
   };
   const PairCounts& pair_counts() const { return counts_; }
 
