@@ -105,6 +105,7 @@ BenchRow bench_one(const CaseSpec& c, const BenchOptions& o, int steps, int warm
   const double np = counts1.particles - counts0.particles;
   r.candidates_per_particle = np > 0 ? (counts1.candidates - counts0.candidates) / np : 0;
   r.neighbors_per_particle = np > 0 ? (counts1.neighbors - counts0.neighbors) / np : 0;
+  r.evaluations_per_particle = np > 0 ? (counts1.evaluations - counts0.evaluations) / np : 0;
   r.interactions_per_s = (counts1.neighbors - counts0.neighbors) / wall;
   std::filesystem::remove_all(ro.output_dir);
   return r;
@@ -150,9 +151,11 @@ std::vector<BenchRow> run_bench(const BenchOptions& o, std::FILE* out) {
   }
   for (const auto& r : rows)
     fmt::print(out, "{} {}-D, {} particles: {:.0f} neighbours in the support and {:.0f} candidates tested per particle "
-                    "({:.2f} candidates per neighbour), {:.1f} M pair interactions/s\n",
+                    "({:.2f} candidates per neighbour), {:.0f} pair evaluations per particle (a pair evaluated once for "
+                    "both counts once), {:.1f} M pair interactions/s\n",
                r.name, r.dim, r.particles, r.neighbors_per_particle, r.candidates_per_particle,
-               r.candidates_per_particle / std::max(r.neighbors_per_particle, 1.0), r.interactions_per_s / 1e6);
+               r.candidates_per_particle / std::max(r.neighbors_per_particle, 1.0), r.evaluations_per_particle,
+               r.interactions_per_s / 1e6);
   fmt::print(out, "cpu s: processor time of all threads (wall s x threads when nothing else runs);\n"
                   "p-steps/s: particle-steps per second; B/part: resident memory added by the run per particle;\n"
                   "peakMB: the process's peak resident memory so far (set-up included);\n"
@@ -165,10 +168,10 @@ std::vector<BenchRow> run_bench(const BenchOptions& o, std::FILE* out) {
       const auto& r = rows[i];
       j << fmt::format(
           "  {{\"case\": \"{}\", \"dim\": {}, \"particles\": {}, \"steps\": {}, \"threads\": {}, \"wall_s\": {:.6g}, "
-          "\"particle_steps_per_s\": {:.6g}, \"bytes_per_particle\": {:.1f}, \"peak_mb\": {:.1f}, \"cpu_s\": {:.6g}, \"neighbors_per_particle\": {:.1f}, \"candidates_per_particle\": {:.1f}, \"repeats\": {}, \"min_rate\": {:.6g}, \"max_rate\": {:.6g},  \"precision\": \"{}\", "
+          "\"particle_steps_per_s\": {:.6g}, \"bytes_per_particle\": {:.1f}, \"peak_mb\": {:.1f}, \"cpu_s\": {:.6g}, \"neighbors_per_particle\": {:.1f}, \"candidates_per_particle\": {:.1f}, \"evaluations_per_particle\": {:.1f}, \"repeats\": {}, \"min_rate\": {:.6g}, \"max_rate\": {:.6g},  \"precision\": \"{}\", "
           "\"share\": {{\"neighbor\": {:.4f}, \"pairs\": {:.4f}, \"boundary\": {:.4f}, \"integration\": {:.4f}, \"output\": {:.4f}}}}}{}\n",
           r.name, r.dim, r.particles, r.steps, r.threads, r.wall_s, r.particle_steps_per_s, r.bytes_per_particle,
-          r.peak_mb, r.cpu_s, r.neighbors_per_particle, r.candidates_per_particle, r.repeats, r.min_rate, r.max_rate,
+          r.peak_mb, r.cpu_s, r.neighbors_per_particle, r.candidates_per_particle, r.evaluations_per_particle, r.repeats, r.min_rate, r.max_rate,
           precision_name, r.times.neighbor / r.times.total(), r.times.pairs / r.times.total(),
           r.times.boundary / r.times.total(), r.times.integration / r.times.total(), r.times.output / r.times.total(),
           i + 1 < rows.size() ? "," : "");

@@ -27,7 +27,7 @@ struct BenchRow {
   std::size_t particles = 0, steps = 0;
   int threads = 0;
   double wall_s = 0, cpu_s = 0, particle_steps_per_s = 0, bytes_per_particle = 0, peak_mb = 0;
-  double candidates_per_particle = 0, neighbors_per_particle = 0, interactions_per_s = 0;
+  double candidates_per_particle = 0, neighbors_per_particle = 0, evaluations_per_particle = 0, interactions_per_s = 0;
   int repeats = 1;
   double min_rate = 0, max_rate = 0;
   StageTimes times;
