@@ -99,64 +99,9 @@ void CellList<D>::bin(const std::vector<Vec<D>>& pos, std::vector<std::uint32_t>
 
 template <int D>
 int CellList<D>::neighbor_ranges(int c, NeighborRange<D>* out) const {
-  int idx[D];
-  {
-    int rest = c;
-    for (int d = 0; d < D; ++d) {
-      idx[d] = rest % n_[d];
-      rest /= n_[d];
-    }
-  }
-  int count = 0;
-  const int k = reach_, w = 2 * k + 1;
-  // Rows: all combinations of offsets -k..k on the axes other than x.
-  const int rows = D == 2 ? w : w * w;
-  for (int r = 0; r < rows; ++r) {
-    int off[D];
-    off[0] = 0;
-    off[1] = r % w - k;
-    if constexpr (D == 3) off[2] = r / w - k;
-    Vec<D> shift = Vec<D>::zero();
-    int row_base = 0, stride = n_[0];
-    bool valid = true;
-    for (int d = 1; d < D; ++d) {
-      int j = idx[d] + off[d];
-      if (j < 0 || j >= n_[d]) {
-        if (!periodic_[d]) {
-          valid = false;
-          break;
-        }
-        const double L = hi_[d] - lo_[d];
-        if (j < 0) {
-          j += n_[d];
-          shift[d] = static_cast<real>(-L);
-        } else {
-          j -= n_[d];
-          shift[d] = static_cast<real>(L);
-        }
-      }
-      row_base += j * stride;
-      stride *= n_[d];
-    }
-    if (!valid) continue;
-    // The x-range [idx0 - k, idx0 + k] within the row, split where it wraps periodically.
-    const int x0 = idx[0] - k, x1 = idx[0] + k;
-    const int lo = std::max(x0, 0), hi = std::min(x1, n_[0] - 1);
-    auto emit = [&](int a, int b, real sx) {
-      NeighborRange<D>& nr = out[count++];
-      nr.begin = start_[row_base + a];
-      nr.end = start_[row_base + b + 1];
-      nr.shift = shift;
-      nr.shift[0] = sx;
-    };
-    emit(lo, hi, real(0));
-    if (periodic_[0]) {
-      const double L = hi_[0] - lo_[0];
-      if (x0 < 0) emit(n_[0] + x0, n_[0] - 1, static_cast<real>(-L));
-      if (x1 >= n_[0]) emit(0, x1 - n_[0], static_cast<real>(L));
-    }
-  }
-  return count;
+  const int none[D] = {};
+  NeighborRange<D> unused[1];  // an empty block puts every range in `full`
+  return split_neighbor_ranges(c, none, none, unused, out).full;
 }
 
 template <int D>

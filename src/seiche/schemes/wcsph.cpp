@@ -300,6 +300,33 @@ struct PairOut {
   Vec<D> acc_a, acc_b;
 };
 
+// One particle's share of a pair: i the particle, j its partner, gW = grad_i W_ij, dx = x_i - x_j,
+// u and uv the velocity differences i - j (uv: the one the viscous term sees), g = g_i + g_j,
+// q = r^2 F, drho_ji = rho_j - rho_i less its hydrostatic part, fluid_j the partner's flag, visc_w
+// its viscous weight (walls: 1 no-slip, 0 free slip).
+template <int D, bool Laminar, bool Antuono, bool Repulsive>
+SEICHE_HD inline void pair_share(const RatesConstants& k, const Vec<D>& gW, const Vec<D>& dx, const Vec<D>& u,
+                                 const Vec<D>& uv, const Vec<D>& g, real r2, real q, real m_j, real rho_i, real rho_j,
+                                 real pr2_i, real pr2_j, real fluid_j, real visc_w, real drho_ji, real& dr, Vec<D>& acc) {
+  dr = continuity_term<D>(m_j, u, gW);
+  real f = pressure_gradient_factor(m_j, pr2_i, pr2_j);
+  if constexpr (Repulsive) {
+    dr *= fluid_j;
+    f *= fluid_j;
+  }
+  Vec<D> lam = Vec<D>::zero();
+  if constexpr (Laminar) {
+    lam = uv * (visc_w * laminar_viscosity_factor(m_j, k.nu, rho_i, rho_j, q, r2, k.eta2));
+  } else {
+    f += visc_w * artificial_viscosity_factor(m_j, k.alpha, k.h, k.c0, rho_i, rho_j, dot(uv, dx), r2, k.eta2);
+  }
+  const real V_j = m_j / rho_j;
+  real diff = diffusion_molteni(k.delta_h_c0, V_j, drho_ji, q, r2, k.eta2);
+  if constexpr (Antuono) diff -= k.delta_h_c0 * V_j * dot(g, gW);
+  dr += fluid_j * diff;
+  acc = gW * f + lam;
+}
+
 template <int D, class K, bool Laminar, bool Antuono, bool Repulsive, bool AFluid, bool Both>
 SEICHE_HD inline PairOut<D> wcsph_pair(const K& kn, const RatesConstants& k, const Vec<D>& grav, real dbc, Vec<D> dx,
                                        Vec<D> u_ab, Vec<D> uv_ab, Vec<D> uv_ba, Vec<D> g_ab, real r2, real m_a,
@@ -308,64 +335,29 @@ SEICHE_HD inline PairOut<D> wcsph_pair(const K& kn, const RatesConstants& k, con
   const real F = kn.F(std::sqrt(r2));
   const Vec<D> gW = dx * F;
   const real fl_a = AFluid ? real(1) : real(0);
-  const real cont_a = continuity_term<D>(m_b, u_ab, gW);
-  o.vs = (AFluid ? real(1) : fl_b) * advection_speed_term(k.h, dot(u_ab, dx), r2, k.eta2);
-  // Density diffusion between fluid particles: rho_b - rho_a less its hydrostatic part, and the same
-  // seen from b (the hydrostatic series is not odd in x, so it is evaluated for each side).
-  const real x = k.x_per_gr * dot(grav, -dx);
   const real q = r2 * F;
+  o.vs = (AFluid ? real(1) : fl_b) * advection_speed_term(k.h, dot(u_ab, dx), r2, k.eta2);
+  // rho_b - rho_a less its hydrostatic part, and the same seen from b (the hydrostatic series is
+  // not odd in x, so it is evaluated for each side).
+  const real x = k.x_per_gr * dot(grav, -dx);
   const real rho_ba = rho_b - rho_a;
   if constexpr (AFluid) {
-    const real visc_w = fl_b + (real(1) - fl_b) * k.wall_visc;
-    real dr = cont_a;
-    real f = pressure_gradient_factor(m_b, pr2_a, pr2_b);
-    if constexpr (Repulsive) {
-      dr *= fl_b;
-      f *= fl_b;
-    }
-    Vec<D> lam = Vec<D>::zero();
-    if constexpr (Laminar) {
-      lam = uv_ab * (visc_w * laminar_viscosity_factor(m_b, k.nu, rho_a, rho_b, r2 * F, r2, k.eta2));
-    } else {
-      f += visc_w * artificial_viscosity_factor(m_b, k.alpha, k.h, k.c0, rho_a, rho_b, dot(uv_ab, dx),
-                                                r2, k.eta2);
-    }
-    const real V_b = m_b / rho_b;
-    real diff = diffusion_molteni(k.delta_h_c0, V_b, rho_ba - k.fourtakas * hydrostatic_density_difference_series(x, k.c1, k.c2),
-                                  q, r2, k.eta2);
-    if constexpr (Antuono) diff -= k.delta_h_c0 * V_b * dot(g_ab, gW);
-    o.dr_a = dr + fl_b * diff;
-    o.acc_a = gW * f + lam;
+    pair_share<D, Laminar, Antuono, Repulsive>(
+        k, gW, dx, u_ab, uv_ab, g_ab, r2, q, m_b, rho_a, rho_b, pr2_a, pr2_b, fl_b, fl_b + (real(1) - fl_b) * k.wall_visc,
+        rho_ba - k.fourtakas * hydrostatic_density_difference_series(x, k.c1, k.c2), o.dr_a, o.acc_a);
   } else {
-    o.dr_a = fl_b * cont_a;  // dynamic boundary (Crespo et al. 2007): continuity from the fluid
+    o.dr_a = fl_b * continuity_term<D>(m_b, u_ab, gW);  // dynamic boundary (Crespo et al. 2007): from the fluid
     o.acc_a = Vec<D>::zero();
   }
   if constexpr (Both) {
-    const real visc_w = AFluid ? real(1) : k.wall_visc;
-    const real cont_b = continuity_term<D>(m_a, u_ab, gW);  // m_a u_ba . grad_b W_ba
-    real dr = cont_b;
-    real f = pressure_gradient_factor(m_a, pr2_b, pr2_a);
-    if constexpr (Repulsive) {
-      dr *= fl_a;
-      f *= fl_a;
-    }
-    Vec<D> lam = Vec<D>::zero();
-    if constexpr (Laminar) {
-      lam = uv_ba * (visc_w * laminar_viscosity_factor(m_a, k.nu, rho_b, rho_a, r2 * F, r2, k.eta2));
-    } else {
-      f += visc_w * artificial_viscosity_factor(m_a, k.alpha, k.h, k.c0, rho_b, rho_a, dot(uv_ba, -dx),
-                                                r2, k.eta2);
-    }
-    if constexpr (AFluid) {
-      const real V_a = m_a / rho_a;
-      real diff = diffusion_molteni(k.delta_h_c0, V_a,
-                                    -rho_ba - k.fourtakas * hydrostatic_density_difference_series(-x, k.c1, k.c2), q,
-                                    r2, k.eta2);
-      if constexpr (Antuono) diff += k.delta_h_c0 * V_a * dot(g_ab, gW);
-      dr += diff;
-    }
-    o.dr_b = fl_b * dr + (real(1) - fl_b) * dbc * fl_a * cont_b;
-    o.acc_b = (gW * -f + lam) * fl_b;
+    real dr;
+    Vec<D> acc;
+    pair_share<D, Laminar, Antuono, Repulsive>(
+        k, -gW, -dx, -u_ab, uv_ba, g_ab, r2, q, m_a, rho_b, rho_a, pr2_b, pr2_a, fl_a, AFluid ? real(1) : k.wall_visc,
+        -rho_ba - k.fourtakas * hydrostatic_density_difference_series(-x, k.c1, k.c2), dr, acc);
+    // A wall b takes the continuity of the dynamic condition (dbc = 1) from a fluid a, or nothing.
+    o.dr_b = fl_b * dr + (real(1) - fl_b) * dbc * fl_a * continuity_term<D>(m_a, u_ab, gW);
+    o.acc_b = acc * fl_b;
   } else {
     o.dr_b = 0;
     o.acc_b = Vec<D>::zero();
