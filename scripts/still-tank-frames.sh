@@ -8,7 +8,7 @@
 # -b / (rho0 g); the mean height of the lowest layer and distance of the outermost columns from the
 # tank's walls (y = 0, x = 0 and 1 m; the fill starts at dp / 2); and frame by frame, the interior's
 # mean error (its range and standard deviation over those frames) and the range of the water's top
-# at the middle of the tank. Minutes at H/dp = 40 and 80 on 2 threads (45 s and 3 min for 1.5 s).
+# at the middle of the tank; and the mean distance to the nearest neighbour in the last frame. Minutes at H/dp = 40 and 80 on 2 threads (45 s and 3 min for 1.5 s).
 # Usage: scripts/still-tank-frames.sh H/dp WALLS [END_TIME [FRAME [WALL_OFFSET_DP]]] [-- path/to/seiche]
 #   WALL_OFFSET_DP moves the tank's walls out by that many dp at the floor and 1.5 times it at the
 #   sides (the fluid block unchanged), so that the fluid starts further from them.
@@ -64,6 +64,10 @@ print(f'pressure L2 {100 * np.sqrt(np.mean(err ** 2)):.2f} %, mean error {100 * 
 print(f'interior fit: zero at {1e3 * (-a / b - H):+.2f} mm above H, slope {-b / (rho0 * g):.4f} rho0 g')
 print(f'lowest layer at {np.sort(y[mid])[:k_mid].mean() / dp:.2f} dp, outer columns at '
       f'{np.sort(x[side])[:k_side].mean() / dp:.2f} and {(1 - np.sort(x[side])[-k_side:].mean()) / dp:.2f} dp from the walls')
+xy = np.column_stack([X[-1], Y[-1]])  # the last frame: each particle's nearest neighbour, in chunks
+nn = np.concatenate([np.sort(((xy[k:k + 1000, None, :] - xy[None, :, :]) ** 2).sum(-1), axis=1)[:, 1]
+                     for k in range(0, len(xy), 1000)]) ** 0.5
+print(f'nearest neighbour at the end, on average: {nn.mean() / dp:.4f} dp, {nn[inner].mean() / dp:.4f} dp in the interior (the fill: 1)')
 print(f'interior mean error frame by frame: {min(per_frame):+.1f} to {max(per_frame):+.1f} %, standard deviation '
       f'{np.std(per_frame):.1f} %; the top at the middle ranges over {1e3 * (max(top) - min(top)):.1f} mm')
 PY
