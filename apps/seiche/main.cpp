@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <string>
 
 #include "commands.hpp"
 #include "seiche/core/config.hpp"
@@ -43,6 +44,19 @@ int run_command(const std::string& case_file, const seiche::RunOptions& opt) {
 
 }  // namespace
 
+// A number above zero; CLI11's PositiveNumber names its range up to the largest double instead.
+const CLI::Validator kPositive(
+    [](std::string& v) -> std::string {
+      try {
+        std::size_t used = 0;
+        const double x = std::stod(v, &used);
+        if (used == v.size() && x > 0) return {};
+      } catch (const std::exception&) {
+      }
+      return "expected a number greater than 0, got '" + v + "'";
+    },
+    "POSITIVE");
+
 int main(int argc, char** argv) {
   CLI::App app{"Seiche: smoothed particle hydrodynamics for free-surface flows"};
   app.set_version_flag("--version", std::string("seiche ") + SEICHE_VERSION + " (" + seiche::precision_name +
@@ -54,10 +68,10 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "Run a case");
   run->add_option("case", case_file, "Case file (TOML)")->required();
   run->add_option("-o,--output", opt.output_dir, "Output directory (default: output.directory of the case)");
-  run->add_option("--threads", opt.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  run->add_option("--threads", opt.threads, "OpenMP threads (default: all cores)")->check(kPositive);
   run->add_flag("--restart", opt.restart, "Continue from the checkpoint in the output directory");
   run->add_option("--end-time", opt.end_time, "Stop at this simulated time instead of case.end_time (s)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   bool quiet = false;
   run->add_flag("-q,--quiet", quiet, "No progress output");
 
@@ -68,14 +82,14 @@ int main(int argc, char** argv) {
   seiche::app::BenchOptions bench_opt;
   std::vector<std::string> bench_sizes;
   auto* bench = app.add_subcommand("bench", "Time the 2-D and 3-D dam-break benchmarks");
-  bench->add_option("--threads", bench_opt.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  bench->add_option("--threads", bench_opt.threads, "OpenMP threads (default: all cores)")->check(kPositive);
   bench->add_option("--size", bench_sizes, "Target particle counts, e.g. 50k 200k 1M (default: 3 sizes per dimension)");
   bench->add_option("--dim", bench_opt.dim, "Only this dimension (2 or 3)")->check(CLI::IsMember({2, 3}));
   bench->add_option("--steps", bench_opt.steps, "Timed steps per size (default: 40 in 3-D, 200 in 2-D)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   bench->add_option("--json", bench_opt.json, "Also write the table as JSON to this file");
   bench->add_option("--repeat", bench_opt.repeat, "Runs per size; the median run is reported (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   bench->add_option("--cases", bench_opt.source_dir, "Directory holding cases/ (default: the source tree)");
 
   std::string topic;
@@ -89,7 +103,7 @@ int main(int argc, char** argv) {
   val->add_flag("--list", vopt.list, "List the cases and exit");
   val->add_option("-o,--output", vopt.output, "Report folder (default: validation/report in the source tree)");
   val->add_option("--root", vopt.root, "Validation folder with cases/ and data/ (default: the source tree's)");
-  val->add_option("--threads", vopt.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  val->add_option("--threads", vopt.threads, "OpenMP threads (default: all cores)")->check(kPositive);
   bool no_plots = false;
   val->add_flag("--no-plots", no_plots, "Do not make the figures");
   val->add_flag("--strict", vopt.strict, "Exit with 1 when a threshold is missed (full runs)");
@@ -98,7 +112,13 @@ int main(int argc, char** argv) {
                   "cavity, dam_break_lobovsky; pressure_noise keeps WCSPH, its reference); the other cases run as usual")
       ->check(CLI::IsMember({"wcsph", "riemann", "isph"}));
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; a bad command line exits 2, as a bad case file does (CLI11's
+    // own codes, 105 and up, would tell a script nothing it can rely on).
+    return app.exit(e) == 0 ? 0 : 2;
+  }
 
   try {
     if (*run) {

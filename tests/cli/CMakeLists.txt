@@ -3,14 +3,15 @@ find_program(SEICHE_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 set(SEICHE_BIN $<TARGET_FILE:seiche>)
 set(CLI_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
-add_test(NAME cli.version COMMAND ${SEICHE_BIN} --version)
-set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^seiche [0-9]+\\.[0-9]+\\.[0-9]+" LABELS cli)
+# Each exits 0 and prints what is expected (expect_output.py checks both).
+add_test(NAME cli.version COMMAND ${SEICHE_PYTHON} ${CLI_DIR}/expect_output.py "^seiche [0-9]+\\.[0-9]+\\.[0-9]+" ${SEICHE_BIN} --version)
+set_tests_properties(cli.version PROPERTIES LABELS cli)
 
 foreach(case hydrostatic_2d dam_break_2d dam_break_3d surge_front_2d)
-  add_test(NAME cli.check.${case} COMMAND ${SEICHE_BIN} check ${PROJECT_SOURCE_DIR}/cases/${case}.toml)
-  set_tests_properties(cli.check.${case} PROPERTIES
-    PASS_REGULAR_EXPRESSION "particles +[0-9]+ \\([0-9]+ fluid, [0-9]+ wall\\).*initial dt.*memory.*resolved settings"
-    LABELS cli)
+  add_test(NAME cli.check.${case} COMMAND ${SEICHE_PYTHON} ${CLI_DIR}/expect_output.py
+    "particles +[0-9]+ \\([0-9]+ fluid, [0-9]+ wall\\).*initial dt.*memory.*resolved settings"
+    ${SEICHE_BIN} check ${PROJECT_SOURCE_DIR}/cases/${case}.toml)
+  set_tests_properties(cli.check.${case} PROPERTIES LABELS cli)
 endforeach()
 
 add_test(NAME cli.bad_input COMMAND ${SEICHE_PYTHON} ${CLI_DIR}/bad_input_test.py ${SEICHE_BIN})

@@ -20,6 +20,6 @@ with tempfile.TemporaryDirectory() as d:
     assert any(row["kind"] == "threshold" for row in rows), rows
 r = subprocess.run([seiche, "validate", "cavity", "--quick", "--formulation", "sph"], capture_output=True, text=True,
                    timeout=60)
-assert r.returncode != 0, (r.stdout, r.stderr)
+assert r.returncode == 2, (r.returncode, r.stdout, r.stderr)  # a bad command line (docs/user-guide.md)
 assert "wcsph" in r.stderr and "riemann" in r.stderr and "isph" in r.stderr, r.stderr
 print(f"validate --formulation isph ran ISPH alone ({len(rows)} checks); an unknown formulation is refused")

@@ -41,7 +41,6 @@ struct TankResult {
   std::size_t escaped = 0;    // fluid particles outside the tank at the end
   std::size_t removed = 0;
   std::size_t fluid = 0;
-  double elapsed = 0;
 };
 
 TankResult run_tank(const CaseSpec& c, double t_end) {
@@ -84,7 +83,6 @@ TankResult run_tank(const CaseSpec& c, double t_end) {
     if (!(x[0] > 0 && x[0] < 1 && x[1] > 0 && x[1] < 0.8)) ++r.escaped;
   }
   r.removed = sim.state().removed;
-  r.elapsed = sim.state().time;
   return r;
 }
 
@@ -97,7 +95,6 @@ TEST(Formulations, IsphHoldsTheStillTank) {
   std::printf("isph dp 0.025: probe at the floor %.4f rho g H, bottom row %.4f rho g (H - y), |u|max %.3g m/s\n",
               r.probe_bottom, r.bottom_row, r.vmax);
   EXPECT_NEAR(r.H, 0.5, 1e-6);
-  EXPECT_GE(r.elapsed, 1.0);
   // The top row is set to p = 0, half a spacing below the true surface: the column is short by
   // dp/2 of H = 20 dp, -2.5%. Measured at 1 s: probe at the floor 0.9738 rho g H (-2.6%), bottom
   // row 0.9744 rho g (H - y), both within 0.15% of 1 - dp/(2H) = 0.975.

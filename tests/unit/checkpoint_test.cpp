@@ -4,6 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "seiche/io/checkpoint.hpp"
 #include "test_lattice.hpp"
@@ -12,6 +15,17 @@ using namespace seiche;
 namespace fs = std::filesystem;
 
 namespace {
+// Each non-empty per-particle field of ps by name, as raw bytes.
+std::map<std::string, std::vector<unsigned char>> field_bytes(ParticleSet<2>& ps) {
+  std::map<std::string, std::vector<unsigned char>> out;
+  ps.for_each_field([&](std::string_view name, auto& v) {
+    if (v.empty()) return;
+    const auto* b = reinterpret_cast<const unsigned char*>(v.data());
+    out[std::string(name)].assign(b, b + v.size() * sizeof(v[0]));
+  });
+  return out;
+}
+
 fs::path temp_dir(const std::string& name) {
   fs::path p = fs::temp_directory_path() / ("seiche_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
@@ -24,16 +38,27 @@ TEST(Checkpoint, RoundTripIsExact) {
   auto c = seiche::test::make_cloud<2>(10, 0.1, 0.2, 0.3, false);
   auto& ps = c.ps;
   ps.enable(ps.vel_old, true);
+  ps.enable(ps.acc, true);
   for (std::size_t i = 0; i < ps.size(); ++i) {
     ps.vel[i] = Vec<2>{{real(i) * real(0.1), real(-0.5)}};
     ps.vel_old[i] = ps.vel[i] * real(2);
+    ps.acc[i] = Vec<2>{{real(0.25), real(i) * real(-0.75)}};
     ps.rho[i] = real(1000) + real(i);
+    ps.p[i] = real(i) * real(12.5);
+    ps.mass[i] = real(10) + real(i) * real(0.01);
+    ps.group[i] = static_cast<std::uint16_t>(i % 3);
   }
   RunState rs;
   rs.time = 0.125;
   rs.integrator.step = 77;
   rs.integrator.rates_valid = true;
+  rs.integrator.limits.max_accel = 9.5;
+  rs.integrator.limits.max_visc_speed = 0.375;
   rs.removed = 3;
+  rs.frame_index = 2;
+  rs.next_frame = 0.2;
+  rs.next_probe = 0.13;
+  rs.next_checkpoint = 0.5;
   rs.frames = {{0.0, "frames/a_000000.vtu"}, {0.1, "frames/a_000001.vtu"}};
   rs.csv_lengths = {10, 20, 30};
   rs.case_hash = fnv1a_hash("case text");
@@ -48,16 +73,28 @@ TEST(Checkpoint, RoundTripIsExact) {
   RunState rb;
   read_checkpoint<2>(path, rb, back);
   ASSERT_EQ(back.size(), ps.size());
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    EXPECT_EQ(back.pos[i][0], ps.pos[i][0]);
-    EXPECT_EQ(back.vel_old[i][0], ps.vel_old[i][0]);
-    EXPECT_EQ(back.rho[i], ps.rho[i]);
-    EXPECT_EQ(back.id[i], ps.id[i]);
+  // Every field, bit for bit, and no other field enabled.
+  const auto want = field_bytes(ps), got = field_bytes(back);
+  EXPECT_EQ(want.size(), got.size());
+  for (const auto& [name, bytes] : want) {
+    ASSERT_TRUE(got.count(name)) << "field " << name << " not restored";
+    EXPECT_TRUE(got.at(name) == bytes) << "field " << name << " differs";
   }
+  EXPECT_TRUE(want.count("vel") && want.count("acc") && want.count("vel_old") && want.count("mass"));
   EXPECT_EQ(rb.time, rs.time);
   EXPECT_EQ(rb.integrator.step, 77u);
   EXPECT_TRUE(rb.integrator.rates_valid);
-  EXPECT_EQ(rb.frames.size(), 2u);
+  EXPECT_EQ(rb.integrator.limits.max_accel, rs.integrator.limits.max_accel);
+  EXPECT_EQ(rb.integrator.limits.max_visc_speed, rs.integrator.limits.max_visc_speed);
+  EXPECT_EQ(rb.removed, 3u);
+  EXPECT_EQ(rb.frame_index, 2u);
+  EXPECT_EQ(rb.next_frame, rs.next_frame);
+  EXPECT_EQ(rb.next_probe, rs.next_probe);
+  EXPECT_EQ(rb.next_checkpoint, rs.next_checkpoint);
+  ASSERT_EQ(rb.frames.size(), 2u);
+  EXPECT_EQ(rb.frames[0].time, 0.0);
+  EXPECT_EQ(rb.frames[0].file, "frames/a_000000.vtu");
+  EXPECT_EQ(rb.frames[1].time, 0.1);
   EXPECT_EQ(rb.frames[1].file, "frames/a_000001.vtu");
   EXPECT_EQ(rb.csv_lengths, rs.csv_lengths);
   EXPECT_EQ(rb.case_hash, rs.case_hash);

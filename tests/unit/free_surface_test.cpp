@@ -4,11 +4,13 @@
 // under the top one. The indicators take the values quoted in physics/free_surface.hpp.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "block_lattice.hpp"
 #include "seiche/boundaries/free_surface.hpp"
 #include "seiche/kernels/kernel.hpp"
+#include "seiche/kernels/wendland.hpp"
 #include "seiche/physics/free_surface.hpp"
 
 using namespace seiche;
@@ -44,6 +46,22 @@ Extremes indicator_rows(FreeSurfaceCriterion c) {
   return e;
 }
 
+// div r = -sum_b V_b r_ab^2 F(r_ab) of a particle with `above` lattice rows over it and full rows
+// below, summed directly over the lattice with the kernel alone: the reference of the top row
+// (above = 0) and of the row under it (above = 1).
+double half_lattice_div_r(int above) {
+  WendlandC2<2> kern(static_cast<real>(kH));
+  const int reach = static_cast<int>(kSupport / kDp) + 1;
+  double s = 0;
+  for (int i = -reach; i <= reach; ++i)
+    for (int j = -reach; j <= above; ++j) {
+      const double r2 = (i * i + j * j) * kDp * kDp;
+      if ((i == 0 && j == 0) || r2 >= kSupport * kSupport) continue;
+      s -= kDp * kDp * r2 * double(kern.F(static_cast<real>(std::sqrt(r2))));
+    }
+  return s;
+}
+
 // Flags of a block; returns the number of wrong flags and prints each.
 int wrong_flags(bool periodic_x, FreeSurfaceCriterion c) {
   auto b = make_block(kNx, kNy, kDp, kSupport, 3, periodic_x);
@@ -76,13 +94,19 @@ TEST(FreeSurface, DivergenceIndicatorOnALatticeBlock) {
   std::printf("div r: top %.4f, below top %.4f, bottom %.4f, interior %.4f..%.4f\n", e.top_max, e.below_top_min,
               e.bottom_min, e.inner_min, e.inner_max);
   // Inside (the floor counting as volume) div r = 2 up to the lattice error of the kernel's
-  // moment: measured 1.9948 everywhere inside and on the row next to the floor (-0.26%); top row
-  // 1.2419 and the row below 1.8208 (the header quotes 1.24 and 1.82; threshold 1.5).
+  // moment: measured 1.9948 everywhere inside and on the row next to the floor (-0.26%). The top
+  // row and the one below against the direct half-lattice sums (1.2419 and 1.8208, the header's
+  // 1.24 and 1.82; threshold 1.5), to single-precision round-off of some 30 terms.
+  const double top = half_lattice_div_r(0), below = half_lattice_div_r(1), full = half_lattice_div_r(1000);
+  std::printf("half-lattice sums: top %.4f, below top %.4f, full %.4f\n", top, below, full);
+  EXPECT_NEAR(e.inner_min, full, 1e-4);
+  EXPECT_NEAR(e.inner_max, full, 1e-4);
   EXPECT_NEAR(e.inner_min, 2.0, 0.01);
-  EXPECT_NEAR(e.inner_max, 2.0, 0.01);
   EXPECT_NEAR(e.bottom_min, 2.0, 0.01);
-  EXPECT_NEAR(e.top_max, 1.24, 0.02);
-  EXPECT_NEAR(e.below_top_min, 1.82, 0.02);
+  EXPECT_NEAR(e.top_max, top, 1e-4);
+  EXPECT_NEAR(e.below_top_min, below, 1e-4);
+  EXPECT_LT(e.top_max, 1.5);  // flagged (the default threshold)
+  EXPECT_GT(e.below_top_min, 1.5);
 }
 
 TEST(FreeSurface, EigenvalueIndicatorOnALatticeBlock) {

@@ -81,9 +81,25 @@ TEST(Geometry, DiscSphereCylinderVolumes) {
   cyl.fill = Fill::Hollow;
   cyl.layers = 2;
   cyl.open = {"end"};
-  auto cup = fill_lattice<3>({cyl}, 0.05);
-  for (const auto& x : cup.x) EXPECT_LE(x[2], 2.0);
-  EXPECT_GT(cup.x.size(), 0u);
+  // Its shell lies outside the cylinder (the side of a hollow container): two layers round the
+  // side and under the closed base at z = 0, none past the open end at z = 2 and none inside.
+  const double h = 0.05, shell = 2 * h;
+  auto cup = fill_lattice<3>({cyl}, h);
+  std::size_t below = 0;
+  for (const auto& x : cup.x) {
+    const double r = std::hypot(x[0], x[1]);
+    EXPECT_LE(x[2], 2.0);
+    EXPECT_GE(x[2], -shell);
+    EXPECT_LE(r, 0.5 + shell);
+    EXPECT_TRUE(r > 0.5 || x[2] < 0) << "inside the cup: r = " << r << ", z = " << x[2];
+    below += x[2] < 0;
+  }
+  // The shell's volume: the side ring pi ((R + s)^2 - R^2) times the length, and the base disc
+  // pi (R + s)^2 times s; each particle stands for h^3. A solid cylinder would fill pi R^2 L = 1.57.
+  const double ring = std::numbers::pi * ((0.5 + shell) * (0.5 + shell) - 0.25) * 2.0;
+  const double base = std::numbers::pi * (0.5 + shell) * (0.5 + shell) * shell;
+  EXPECT_NEAR(cup.x.size() * h * h * h, ring + base, 0.05 * (ring + base));
+  EXPECT_NEAR(below * h * h * h, base, 0.05 * base);
 }
 
 TEST(Geometry, HollowInsideShell) {

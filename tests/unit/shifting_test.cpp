@@ -131,11 +131,13 @@ TEST(Shifting, NoShiftOnAUniformPeriodicLattice) {
               st.max_shift / kDp, st.surface);
   EXPECT_LT(st.max_shift, 1e-6 * kDp);
   EXPECT_EQ(st.surface, 0u);
+  double moved = 0;  // the positions themselves, not only the figure the pass reports
   for (std::size_t i = 0; i < c.ps.size(); ++i) {
+    moved = std::max(moved, double(norm(c.ps.pos[i] - before[i])));
     EXPECT_NEAR(c.ps.vel[i][0], 1, 1e-6);  // a uniform velocity is not changed by the Taylor correction
     EXPECT_NEAR(c.ps.vel[i][1], 0.5, 1e-6);
   }
-  (void)before;
+  EXPECT_LT(moved, 1e-6 * kDp);
 }
 
 TEST(Shifting, ReducesTheDisorderOfAPerturbedLattice) {
