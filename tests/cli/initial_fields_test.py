@@ -23,8 +23,15 @@ with tempfile.TemporaryDirectory() as d:
         ue = np.stack([-a * np.cos(k * x) * np.sin(k * y), a * np.sin(k * x) * np.cos(k * y)], axis=1)
         err = np.abs(u[:, :2] - ue).max()
         # t = 0: the expressions themselves (single precision); a few steps later, the flow still follows it.
-        assert err < (1e-5 if t == 0 else 0.05), (t, err)
+        assert err < (1e-5 if t == 0 else 0.01), (t, err)
         assert np.abs(u[:, :2]).max() > 0.9 * a, "a vortex, not fluid at rest"
+        if t > 0:
+            # Its amplitude (least squares on the analytical shape) has decayed as exp(-2 nu k^2 t),
+            # 1.6 % by t = 0.02 s: measured 0.98416 against 0.98410. 1e-3 tells a frozen vortex (or a
+            # viscosity off by a tenth) from the right one.
+            f = ue / a
+            fit = float((u[:, :2] * f).sum() / (f * f).sum())
+            assert abs(fit - a) < 1e-3, (t, fit, a)
     p = frames[0].point_data["pressure"].reshape(-1)
     x, y = frames[0].points[:, 0], frames[0].points[:, 1]
     pe = -(np.cos(4 * np.pi * x) + np.cos(4 * np.pi * y)) / 4

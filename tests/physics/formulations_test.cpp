@@ -5,8 +5,10 @@
 // RunError that says where and why.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 #include <string>
 
 #include <unistd.h>
@@ -346,25 +348,27 @@ namespace {
 
 // A doubly periodic box with the Taylor-Green velocity u = U (sin x cos y, -cos x sin y), k = 2 pi:
 // no free surface and no wall, so no row of the pressure system is tied to a known pressure.
-std::string periodic_isph_box() {
+std::string periodic_isph_box(double dp) {
   return periodic_box_case("density = 1.0\nsound_speed = 10.0\nviscosity = \"laminar\"\nkinematic_viscosity = 0.01",
-                           "scheme = \"isph\"\ndp = 0.05\nkernel = \"wendland_c4\"\nh_over_dp = 2.0", 0.05);
+                           fmt::format("scheme = \"isph\"\ndp = {}\nkernel = \"wendland_c4\"\nh_over_dp = 2.0", dp), 0.05);
 }
 
-}  // namespace
+struct PeriodicPressure {
+  double corr = 0;       // correlation of p with the analytical field (means removed)
+  double amplitude = 0;  // least-squares slope of p on it, over the analytical amplitude
+};
 
-// ISPH in a closed (here periodic) domain: the pressure is fixed only up to a constant, which the
-// solver settles by fixing one particle of the untied group at p = 0 after removing the mean of
-// the source; the solves then converge and the pressure is the Taylor-Green one,
-// p = (rho U^2 / 4)(cos 2kx + cos 2ky), up to that constant.
-TEST(Formulations, IsphPeriodicBoxHasOneReferencePressure) {
-  CaseSpec c = read_case_text(periodic_isph_box(), "periodic_isph.toml");
+// Five steps of the box from the Taylor-Green velocity; every solve must converge with one
+// reference pressure. The analytical pressure is (rho U^2 / 4)(cos 2kx + cos 2ky) exp(-4 nu k^2 t)
+// (the velocity decays as exp(-2 nu k^2 t)), up to a constant.
+PeriodicPressure run_periodic_box(double dp) {
+  CaseSpec c = read_case_text(periodic_isph_box(dp), "periodic_isph.toml");
   RunOptions opt;
   opt.log = nullptr;
   opt.write_outputs = false;
   Simulation<2> sim(c, opt);
   auto& ps = sim.particles();
-  const double k = 2 * 3.14159265358979;
+  const double k = 2 * std::numbers::pi;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     const double x = ps.pos[i][0], y = ps.pos[i][1];
     ps.vel[i] = Vec<2>{{real(std::sin(k * x) * std::cos(k * y)), real(-std::cos(k * x) * std::sin(k * y))}};
@@ -377,8 +381,6 @@ TEST(Formulations, IsphPeriodicBoxHasOneReferencePressure) {
     EXPECT_EQ(st.surface, 0u);
     EXPECT_LE(st.residual, c.pressure_solver.tolerance);
   }
-  // Correlation of the particle pressure with the analytical field (means removed): measured
-  // 0.9999 at this resolution; a wrong or missing reference gives a spike and a poor correlation.
   double pm = 0, em = 0;
   std::vector<double> e(ps.size());
   for (std::size_t i = 0; i < ps.size(); ++i) {
@@ -394,7 +396,28 @@ TEST(Formulations, IsphPeriodicBoxHasOneReferencePressure) {
     sxx += (ps.p[i] - pm) * (ps.p[i] - pm);
     syy += (e[i] - em) * (e[i] - em);
   }
-  const double corr = sxy / std::sqrt(sxx * syy);
-  std::printf("periodic ISPH box: correlation with the Taylor-Green pressure %.4f\n", corr);
-  EXPECT_GT(corr, 0.95);
+  PeriodicPressure r;
+  r.corr = sxy / std::sqrt(sxx * syy);
+  r.amplitude = sxy / syy / (c.rho0 * std::exp(-4 * 0.01 * k * k * sim.state().time));
+  std::printf("periodic ISPH box, dp = %g: correlation with the Taylor-Green pressure %.4f, amplitude %.4f of it\n", dp,
+              r.corr, r.amplitude);
+  return r;
+}
+
+}  // namespace
+
+// ISPH in a closed (here periodic) domain: the pressure is fixed only up to a constant, which the
+// solver settles by fixing one particle of the untied group at p = 0 after removing the mean of
+// the source; the solves then converge and the pressure is the Taylor-Green one,
+// p = (rho U^2 / 4)(cos 2kx + cos 2ky), up to that constant.
+TEST(Formulations, IsphPeriodicBoxHasOneReferencePressure) {
+  const PeriodicPressure coarse = run_periodic_box(0.05), fine = run_periodic_box(0.025);
+  // A wrong or missing reference gives a spike and a poor correlation: measured 0.9999.
+  EXPECT_GT(coarse.corr, 0.95);
+  EXPECT_GT(fine.corr, 0.95);
+  // The amplitude converges to the analytical one: the pressure's wavelength is 10 dp at dp = 0.05,
+  // where the kernel (h = 2 dp) smooths the operators. Measured 1.1856 and 1.0437 (the error falls
+  // 4.2 times, second order); asserted: within 8 % at dp = 0.025 and an order above 1.3.
+  EXPECT_NEAR(fine.amplitude, 1.0, 0.08);
+  EXPECT_GT(std::fabs(coarse.amplitude - 1), 2.5 * std::fabs(fine.amplitude - 1));
 }

@@ -3,6 +3,7 @@
 // that leave the domain are removed and counted, without stopping the run.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 
 #include "physics_util.hpp"
@@ -84,9 +85,20 @@ TEST(Motion, PistonFollowsPrescribedDisplacementAndPushesWater) {
   for (std::size_t i = 0; i < ps.size(); ++i)
     if (ps.group[i] == 2) start[ps.id[i]] = ps.pos[i];
   ASSERT_EQ(start.size(), 3u * 25u);
+  const Motion<2> m{c.geometry[2].motion};
+  // An eighth of the period, mid-stroke, where the piston moves at 0.7 of its top speed: the
+  // particles' velocity is the prescribed one (at the quarter period below it is about zero).
+  while (sim.state().time < 0.0625) sim.step();
+  const double t8 = sim.state().time;
+  ASSERT_GT(m.velocity(t8)[0], 0.5 * m.velocity(0.0)[0]);
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.group[i] == 2) {
+      EXPECT_NEAR(ps.vel[i][0], m.velocity(t8)[0], 1e-5 + 1e-5 * std::fabs(m.velocity(t8)[0]));
+      EXPECT_NEAR(ps.vel[i][1], 0.0, 1e-7);
+      EXPECT_NEAR(ps.pos[i][0], start.at(ps.id[i])[0] + m.displacement(t8)[0], 2e-6);
+    }
   while (sim.state().time < 0.125) sim.step();  // a quarter period: the piston is at full stroke
   const double t = sim.state().time;
-  const Motion<2> m{c.geometry[2].motion};
   double px = 0;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.group[i] == 2) {

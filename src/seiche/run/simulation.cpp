@@ -142,6 +142,9 @@ Simulation<D>::Simulation(const CaseSpec& spec, const RunOptions& opt)
       fmt::print(opt_.log, "warning: the case file changed since the checkpoint was written; continuing with the new settings\n");
     saved.case_hash = rs_.case_hash;
     rs_ = saved;
+    if (opt_.log)
+      fmt::print(opt_.log, "Restarted from {}/checkpoint.bin at t = {:.6g} s (step {})\n", dir_, rs_.time,
+                 rs_.integrator.step);
   } else {
     rs_.next_frame = 0;
     rs_.next_probe = 0;
