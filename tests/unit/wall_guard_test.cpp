@@ -43,7 +43,8 @@ TEST(WallGuard, SilentOnTheLatticeAndActingOnAParticlePassingIntoTheWall) {
   };
   for (int k = 0; k <= 10; ++k) {  // along the first fluid row, and just over dp/4 above the wall surface
     EXPECT_EQ(norm(guard_at(real(k) * dp / 10, real(0.5) * dp)), real(0)) << "x = " << k * dp / 10;
-    EXPECT_EQ(norm(guard_at(real(0.5) * dp, real(0.26) * dp)), real(0));  // over a wall particle, just beyond r0
+    // 0.26 dp over the wall surface: 0.76 dp from the wall particle under x = dp/2, just beyond r0, and further from the rest
+    EXPECT_EQ(norm(guard_at(real(k) * dp / 10, real(0.26) * dp)), real(0)) << "x = " << k * dp / 10;
   }
   // Between two wall particles of the top layer, at the surface, and half way into the layer: pushed back up.
   EXPECT_GT(guard_at(0, 0)[1], 0);
