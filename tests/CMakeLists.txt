@@ -31,6 +31,7 @@ seiche_test(unit_tests unit
   unit/ppe_test.cpp
   unit/shifting_test.cpp
   unit/free_surface_test.cpp
+  unit/probes_test.cpp
   unit/formulation_parse_test.cpp
   unit/wall_adami_test.cpp
   unit/wall_repulsive_test.cpp

@@ -129,6 +129,23 @@ TEST(CaseParse, KeysThatDoNotApply) {
   EXPECT_EQ(error_of(replace(kValid, "shape = \"box\"", "shape = \"sphere\"")).place().key, "geometry[0].shape");
 }
 
+TEST(CaseParse, LevelGaugeSurface) {
+  const std::string probes = "\n[[probes.pressure]]\nname = \"P\"\nposition = [0.5, 0.1]\n"
+                             "\n[[probes.level]]\nname = \"A\"\nposition = [0.2, 0.0]\n"
+                             "\n[[probes.level]]\nname = \"B\"\nposition = [0.3, 0.0]\nsurface = \"floor_layer\"\n";
+  const CaseSpec c = read_case_text(kValid + probes, "good.toml");
+  ASSERT_EQ(c.level_probes.size(), 2u);
+  EXPECT_EQ(c.level_probes[0].surface, LevelSurface::Highest);  // the default
+  EXPECT_EQ(c.level_probes[1].surface, LevelSurface::FloorLayer);
+  const InputError e = error_of(kValid + replace(probes, "\"floor_layer\"", "\"lowest\""));
+  EXPECT_EQ(e.place().key, "probes.level[1].surface");
+  EXPECT_NE(std::string(e.what()).find("floor_layer"), std::string::npos) << e.what();  // names the choices
+  EXPECT_EQ(error_of(kValid + replace(probes, "position = [0.5, 0.1]\n", "position = [0.5, 0.1]\nsurface = \"highest\"\n"))
+                .place()
+                .key,
+            "probes.pressure[0].surface");  // a pressure probe has no surface
+}
+
 TEST(CaseParse, InvalidToml) {
   const InputError e = error_of(replace(kValid, "dp = 0.05", "dp = = 0.05"));
   EXPECT_EQ(e.place().line, 10);

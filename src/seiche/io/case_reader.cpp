@@ -512,6 +512,9 @@ void read_probes(Reader& r, CaseSpec& c, const char* table, std::vector<ProbeSpe
       r.fail(p + "name", "must be non-empty, without commas, spaces or quotes (it names a CSV column)");
     if (!names.insert(s.name).second) r.fail(p + "name", fmt::format("\"{}\" names another probe already", s.name));
     copy3(r.reals(p + "position"), s.position);
+    if (std::string(table) == "level")
+      s.surface = pick<LevelSurface>(r, p + "surface", "highest",
+                                     {{"highest", LevelSurface::Highest}, {"floor_layer", LevelSurface::FloorLayer}});
     out.push_back(s);
   }
   (void)c;

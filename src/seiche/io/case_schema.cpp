@@ -313,10 +313,18 @@ std::vector<KeySpec> make_schema() {
   s.push_back(required(key("probes.pressure[].name", VT::String, "", "", "Column name in probes/pressure.csv.")));
   s.push_back(required(per_dim(key("probes.pressure[].position", VT::RealArray, "", "m", "Where the pressure is read."))));
   s.push_back(key("probes.level", VT::TableArray, "", "",
-                  "Water-level gauges: the highest point on a vertical line (along gravity) where the fluid's kernel sum reaches 0.5."));
+                  "Water-level gauges: where the water's surface crosses a vertical line (along gravity), read as the "
+                  "point where the fluid's kernel sum is 0.5 (`surface` says which crossing)."));
   s.push_back(required(key("probes.level[].name", VT::String, "", "", "Column name in probes/level.csv.")));
   s.push_back(required(per_dim(key("probes.level[].position", VT::RealArray, "", "m",
                                    "A point on the gauge's vertical line (its height is ignored)."))));
+  s.push_back(choices(key("probes.level[].surface", VT::String, "highest", "",
+                          "Which crossing the gauge reports where the line meets water more than once (a jet or an "
+                          "overturning wave above the layer on the floor): `highest`, the highest point where the kernel "
+                          "sum reaches 0.5 (the top of anything wet on the line); `floor_layer`, the top of the water "
+                          "resting on the floor: scanning up from the bottom of the domain, the first point where the sum "
+                          "falls back below 0.5 (what DualSPHysics' GaugeSwl reports)."),
+                      {"highest", "floor_layer"}));
   return s;
 }
 

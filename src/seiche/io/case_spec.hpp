@@ -7,6 +7,7 @@
 #include "seiche/core/error.hpp"
 #include "seiche/geometry/shapes.hpp"
 #include "seiche/integrators/integrator.hpp"
+#include "seiche/io/probes.hpp"
 #include "seiche/kernels/kernel.hpp"
 #include "seiche/physics/density_diffusion.hpp"
 #include "seiche/schemes/isph.hpp"
@@ -18,6 +19,7 @@ namespace seiche {
 struct ProbeSpec {
   std::string name;
   double position[3] = {0, 0, 0};
+  LevelSurface surface = LevelSurface::Highest;  // level gauges only
 };
 
 // One resolved setting, for `seiche check`: where it came from and its value.

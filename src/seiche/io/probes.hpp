@@ -45,12 +45,23 @@ double fluid_kernel_sum(const CellList<D>& cells, const ParticleSet<D>& ps, cons
   return s;
 }
 
-// Water level on the vertical line through x (along -up): the height (up . x) of the highest
-// point where the fluid's kernel sum reaches 1/2, scanning down in steps of dp/4 from the
-// highest fluid particle near the line and interpolating between samples. NaN when dry.
+// Which surface a water-level gauge reports when the line crosses water more than once (a jet
+// or a plunging breaker above the layer on the floor).
+enum class LevelSurface {
+  Highest,     // the highest point where the fluid's kernel sum reaches 1/2
+  FloorLayer,  // the top of the lowest wet stretch: scanning up from the floor, the first point
+               // where the kernel sum falls back below 1/2 (DualSPHysics' GaugeSwl scans so)
+};
+
+// Water level on the vertical line through x (along -up), sampled in steps of dp/4 and
+// interpolated linearly between samples; NaN when dry (no sample reaches 1/2). Highest: scanning
+// down from one support above the highest fluid particle near the line, the first sample where
+// the kernel sum reaches 1/2. FloorLayer: scanning up from floor_height, the first crossing from
+// at least 1/2 to below it.
 template <int D, class K>
 double probe_level(const CellList<D>& cells, const ParticleSet<D>& ps, const K& kern,
-                   const Vec<D>& x, const Vec<D>& up, real dp, double floor_height) {
+                   const Vec<D>& x, const Vec<D>& up, real dp, double floor_height,
+                   LevelSurface surface = LevelSurface::Highest) {
   const real support = K::support_factor * kern.h;
   // Highest fluid particle within one support of the line.
   double top = -std::numeric_limits<double>::infinity();
@@ -64,9 +75,26 @@ double probe_level(const CellList<D>& cells, const ParticleSet<D>& ps, const K& 
   if (!std::isfinite(top)) return std::numeric_limits<double>::quiet_NaN();
   const Vec<D> base = x - up * dot(x, up);  // the line's point at height 0
   const double step = 0.25 * dp;
+  auto sum_at = [&](double hgt) { return fluid_kernel_sum(cells, ps, kern, base + up * static_cast<real>(hgt)); };
+  if (surface == LevelSurface::FloorLayer) {
+    // Above top + support no fluid particle is within reach, so the sum is 0 there.
+    bool wet = false;
+    double prev_h = floor_height, prev_s = 0;
+    for (double hgt = floor_height; hgt <= top + support + step; hgt += step) {
+      const double s = sum_at(hgt);
+      if (s >= 0.5) {
+        wet = true;
+      } else if (wet) {
+        return prev_h + (prev_s - 0.5) / (prev_s - s) * (hgt - prev_h);  // linear between samples
+      }
+      prev_h = hgt;
+      prev_s = s;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+  }
   double prev_h = top + support, prev_s = 0;
   for (double hgt = top + support; hgt >= floor_height; hgt -= step) {
-    const double s = fluid_kernel_sum(cells, ps, kern, base + up * static_cast<real>(hgt));
+    const double s = sum_at(hgt);
     if (s >= 0.5) {
       if (hgt == prev_h) return hgt;
       return hgt + (s - 0.5) / (s - prev_s) * (prev_h - hgt);  // linear between samples

@@ -402,7 +402,7 @@ void Simulation<D>::sample_probes() {
     for (const auto& p : spec_.level_probes) {
       Vec<D> x;
       for (int d = 0; d < D; ++d) x[d] = static_cast<real>(p.position[d]);
-      lv.push_back(probe_level(cells_, ps_, kern, x, up, static_cast<real>(spec_.dp), floor_h));
+      lv.push_back(probe_level(cells_, ps_, kern, x, up, static_cast<real>(spec_.dp), floor_h, p.surface));
     }
   });
   // Global series, summed in a fixed order (independent of the thread count).

@@ -66,8 +66,10 @@ struct LobovskyRun {
   Level level;
   std::vector<double> tp;                   // t* of the pressure samples
   std::vector<std::vector<double>> p;       // [sensor][sample], p / (rho g H)
+  std::vector<double> p1_off;               // sensor 1 read 1.5 h from the wall (as DualSPHysics reads it)
   std::vector<double> tl;                   // t* of the level samples
-  std::vector<std::vector<double>> h;       // [gauge][sample], h / H (0 when dry)
+  std::vector<std::vector<double>> h;       // [gauge][sample], h / H (0 when dry): the highest wet point on the line
+  std::vector<std::vector<double>> h_floor; // the same, the top of the layer on the floor
   std::vector<double> mass;                 // fluid mass over the level samples
   std::vector<std::vector<double>> snap_x, snap_y, snap_p;  // pressure-field snapshots
   std::vector<double> snap_t;
@@ -86,6 +88,7 @@ LobovskyRun run_level(const Context& ctx, int n, bool snapshots, std::vector<Ove
   const double rho_g_H = spec.rho0 * g * H;
   r.p.resize(spec.pressure_probes.size());
   r.h.resize(spec.level_probes.size());
+  r.h_floor.resize(spec.level_probes.size());
   const double dt_p = spec.probe_interval, dt_l = 1e-3;
   const std::vector<double> snap_at = {2.6 / tstar_per_s, 6.0 / tstar_per_s};
   std::size_t next_snap = 0;
@@ -98,13 +101,20 @@ LobovskyRun run_level(const Context& ctx, int n, bool snapshots, std::vector<Ove
         const auto& q = spec.pressure_probes[k].position;
         r.p[k].push_back(probe_pressure(sim.cells(), ps, kern, Vec<2>{{real(q[0]), real(q[1])}}) / rho_g_H);
       }
+      {
+        const auto& q = spec.pressure_probes[0].position;  // sensor 1, moved off the wall into the water
+        r.p1_off.push_back(probe_pressure(sim.cells(), ps, kern, Vec<2>{{real(q[0] - 1.5 * spec.h), real(q[1])}}) / rho_g_H);
+      }
       if (!levels) return;
       r.tl.push_back(sim.state().time * tstar_per_s);
       for (std::size_t k = 0; k < spec.level_probes.size(); ++k) {
         const auto& q = spec.level_probes[k].position;
-        const double lv = probe_level(sim.cells(), ps, kern, Vec<2>{{real(q[0]), real(q[1])}}, up,
-                                      static_cast<real>(spec.dp), spec.domain_min[1]);
-        r.h[k].push_back(std::isfinite(lv) ? std::max(lv, 0.0) / H : 0.0);
+        const Vec<2> x{{real(q[0]), real(q[1])}};
+        const auto dp = static_cast<real>(spec.dp);
+        const double lf = probe_level(sim.cells(), ps, kern, x, up, dp, spec.domain_min[1], LevelSurface::FloorLayer);
+        const double lt = probe_level(sim.cells(), ps, kern, x, up, dp, spec.domain_min[1], LevelSurface::Highest);
+        r.h[k].push_back(std::isfinite(lt) ? std::max(lt, 0.0) / H : 0.0);
+        r.h_floor[k].push_back(std::isfinite(lf) ? std::max(lf, 0.0) / H : 0.0);
       }
       r.mass.push_back(fluid_totals<2>(ps, spec).mass);
     });
@@ -247,9 +257,10 @@ void run_formulation(const Context& ctx, CaseReport& rep, const Formulation& fm,
                      "plateau, t* 6.5-7.15"},
                     rows));
 
-  // Water levels.
-  std::vector<std::vector<double>> mae(res.size(), std::vector<double>(gauges.size(), NAN));
-  {
+  // Water levels: the highest wet point on each gauge's line, and the top of the layer on the floor
+  // (as DualSPHysics' gauge reads it).
+  std::vector<std::vector<double>> mae(res.size(), std::vector<double>(gauges.size(), NAN)), mae_floor = mae;
+  auto level_table = [&](const std::vector<std::vector<double>> LobovskyRun::*series, std::vector<std::vector<double>>& l1) {
     std::vector<std::vector<std::string>> lr;
     for (std::size_t l = 0; l < res.size(); ++l) {
       std::vector<std::string> row = {res[l].level.label};
@@ -259,17 +270,29 @@ void run_formulation(const Context& ctx, CaseReport& rep, const Formulation& fm,
         const auto& he = lref.col(gauges[k]);
         for (std::size_t i = 0; i < te.size(); ++i) {
           if (te[i] > res[l].tl.back()) break;
-          acc.add(interpolate(res[l].tl, res[l].h[k], te[i]) - he[i]);
+          acc.add(interpolate(res[l].tl, (res[l].*series)[k], te[i]) - he[i]);
         }
         const ErrorNorms e = acc.result(1.0);
-        mae[l][k] = e.l1;
+        l1[l][k] = e.l1;
         row.push_back(fmt::format("{} / {} / {}", fmt_num(e.l1, 3), fmt_num(e.l2, 3), fmt_num(e.linf, 3)));
       }
       lr.push_back(row);
     }
-    rep.text(fmt::format("Water levels against ETSIN 01, t* <= {:.2f}: L1 (the mean absolute error) / L2 / Linf in h/H:\n\n", tend) +
-             md_table({"resolution", "H1", "H2", "H3", "H4"}, lr));
-  }
+    return md_table({"resolution", "H1", "H2", "H3", "H4"}, lr);
+  };
+  rep.text(fmt::format("Water levels against ETSIN 01, t* <= {:.2f}: L1 (the mean absolute error) / L2 / Linf in h/H. "
+                       "The level is the highest point on the gauge's line where the fluid's kernel sum reaches 1/2 (the "
+                       "default of `probes.level`):\n\n",
+                       tend) +
+           level_table(&LobovskyRun::h, mae));
+  rep.text("The same read as the top of the layer on the floor: scanning up the line from the bottom, the first point "
+           "where the kernel sum falls below 1/2 (`probes.level[].surface = \"floor_layer\"`, new at stop 23; "
+           "DualSPHysics' GaugeSwl reads so). The two differ where the line crosses water twice. At H4 the wave thrown "
+           "back from the impact wall arrives from t* = 5.7 overturning, with air under it: the measured level rises to "
+           "0.75 H, the highest point follows it, and the floor layer stays mostly at 0.13-0.22 H, on the layer under the air. At H2 and H3 "
+           "from t* = 6.8 the highest point jumps to water thrown into the air (1.1-1.4 H at H2), which the measured "
+           "level does not show, and the floor layer follows the measurement:\n\n" +
+           level_table(&LobovskyRun::h_floor, mae_floor));
 
   // Beside DualSPHysics (PEERS.md), sensor 1 and gauges H2, H4.
   if (fm.primary()) {
@@ -288,25 +311,32 @@ void run_formulation(const Context& ctx, CaseReport& rep, const Formulation& fm,
     struct Row {
       std::string label, key;
       int kind;  // 0 impact (abs t*), 1 peak, 2 10 ms, 3 plateau, 4 H2, 5 H4
+      bool as_dsph = false;  // Seiche read as DualSPHysics reads: sensor 1 1.5 h from the wall, levels from the floor
     };
     const Row rows_def[] = {{"sensor 1 first impact, t* error", "sensor1_impact_tstar_error", 0},
                             {fmt::format("sensor 1 peak, single sample (measured {:.3g})", meas[0].peak), "sensor1_peak_single_sample_rel_error", 1},
                             {fmt::format("sensor 1 peak, 10 ms mean (measured {:.3g})", meas[0].peak_10ms), "sensor1_peak_10ms_mean_rel_error", 2},
                             {fmt::format("sensor 1 plateau, t* 6.5 to 7.15 (measured {:.3g})", meas[0].plateau), "sensor1_plateau_rel_error", 3},
-                            {"water level H2, mean abs error in h/H", "H2_level_mean_abs_error", 4},
-                            {"water level H4, mean abs error in h/H", "H4_level_mean_abs_error", 5}};
+                            {"sensor 1 first impact, t* error; Seiche read 1.5 h from the wall", "sensor1_impact_tstar_error", 0, true},
+                            {"sensor 1 peak, 10 ms mean; Seiche read 1.5 h from the wall", "sensor1_peak_10ms_mean_rel_error", 2, true},
+                            {"sensor 1 plateau, t* 6.5 to 7.15; Seiche read 1.5 h from the wall", "sensor1_plateau_rel_error", 3, true},
+                            {"water level H2, mean abs error in h/H; Seiche's highest wet point", "H2_level_mean_abs_error", 4},
+                            {"water level H2, mean abs error in h/H; Seiche's floor layer (as DualSPHysics')", "H2_level_mean_abs_error", 4, true},
+                            {"water level H4, mean abs error in h/H; Seiche's highest wet point", "H4_level_mean_abs_error", 5},
+                            {"water level H4, mean abs error in h/H; Seiche's floor layer (as DualSPHysics')", "H4_level_mean_abs_error", 5, true}};
     for (const auto& rd : rows_def) {
       std::vector<std::string> row = {rd.label};
       for (int n : {30, 60, 120})
         row.push_back(seiche(n, [&](std::size_t l) {
-          const auto& f = simf[l][0];
+          const SensorFigures f = rd.as_dsph && rd.kind < 4 ? figures_of(res[l].tp, res[l].p1_off) : simf[l][0];
+          const auto& m = rd.as_dsph ? mae_floor : mae;
           switch (rd.kind) {
             case 0: return fmt::format("{:+.3f}", f.impact - meas[0].impact);
             case 1: return rel(f.peak, meas[0].peak);
             case 2: return rel(f.peak_10ms, meas[0].peak_10ms);
             case 3: return rel(f.plateau, meas[0].plateau);
-            case 4: return fmt_num(mae[l][1], 3);
-            default: return fmt_num(mae[l][3], 3);
+            case 4: return fmt_num(m[l][1], 3);
+            default: return fmt_num(m[l][3], 3);
           }
         }));
       for (int c = 1; c <= 3; ++c) {
@@ -317,7 +347,10 @@ void run_formulation(const Context& ctx, CaseReport& rep, const Formulation& fm,
     }
     rep.text("Beside DualSPHysics 5.4 (the same figures, measured by the Seiche team and recorded in PEERS.md; "
              "validation/data/dualsphysics_lobovsky2014_errors.csv). DualSPHysics' dynamic boundaries leave a gap at the "
-             "wall, so its sensor 1 was read 1.5 h from the wall; Seiche's Adami walls are read on the wall surface.\n\n" +
+             "wall, so its sensor 1 was read 1.5 h from the wall; Seiche's Adami walls are read on the wall surface (the "
+             "rows marked so read Seiche 1.5 h = 2.25 dp from the wall as well). DualSPHysics' level gauge (GaugeSwl) "
+             "scans up from the floor and reports the top of the layer there (its source, JDsGaugeItem.cpp); Seiche's "
+             "levels are shown both so and as the highest wet point (see the two level tables above).\n\n" +
              md_table({"figure", "Seiche H/dp 30", "Seiche 60", "Seiche 120", "DualSPHysics 30", "DualSPHysics 60",
                        "DualSPHysics 120"},
                       cr));
@@ -342,9 +375,12 @@ void run_formulation(const Context& ctx, CaseReport& rep, const Formulation& fm,
               {"Seiche, " + res[l].level.label + ": p / (rho g H) at sensors 1-4"});
     std::vector<std::vector<double>> lc = {res[l].tl};
     for (const auto& c : res[l].h) lc.push_back(c);
+    for (const auto& c : res[l].h_floor) lc.push_back(c);
     lc.push_back(res[l].mass);
-    write_csv((dir / fmt::format("levels{}_{}.csv", sfx, n)).string(), {"t_star", "H1", "H2", "H3", "H4", "fluid_mass"}, lc,
-              {"Seiche, " + res[l].level.label + ": h / H at gauges H1-H4 (0 when dry) and fluid mass (kg/m)"});
+    write_csv((dir / fmt::format("levels{}_{}.csv", sfx, n)).string(),
+              {"t_star", "H1", "H2", "H3", "H4", "H1_floor", "H2_floor", "H3_floor", "H4_floor", "fluid_mass"}, lc,
+              {"Seiche, " + res[l].level.label + ": h / H at gauges H1-H4 (0 when dry), the highest wet point on the "
+               "line (H1-H4) and the top of the layer on the floor (H1_floor-H4_floor), and fluid mass (kg/m)"});
   }
   if (fm.primary()) {
     // The measured series, thinned to 2 kHz for plotting (every 10th sample of 20 kHz).
@@ -383,11 +419,15 @@ void run_formulation(const Context& ctx, CaseReport& rep, const Formulation& fm,
     f.title = "Lobovsky dam break" + (fm.primary() ? std::string() : ", " + fm.name) + ": water level " + gauges[k];
     f.xlabel = "t* = t sqrt(g/H)";
     f.ylabel = "h / H";
-    f.caption = "Water level at gauge " + gauges[k] + " against time, each resolution and ETSIN 01.";
+    f.caption = "Water level at gauge " + gauges[k] + " against time, each resolution and ETSIN 01: the top of the "
+                "highest wet point on the gauge's line (solid) and, at the finest resolution, the top of the layer on "
+                "the floor (dotted).";
     f.series.push_back({ctx.relative(dir / "measured_levels.csv"), "t_star", gauges[k], "measured (ETSIN 01)", "k-"});
     for (std::size_t l = 0; l < res.size(); ++l)
       f.series.push_back({ctx.relative(dir / fmt::format("levels{}_{}.csv", sfx, ns[l])), "t_star", gauges[k],
                           "Seiche, " + res[l].level.label, "-"});
+    f.series.push_back({ctx.relative(dir / fmt::format("levels{}_{}.csv", sfx, ns.back())), "t_star",
+                        gauges[k] + "_floor", "Seiche, " + res.back().level.label + ", floor layer", ":"});
     f.xmin = 0;
     f.xmax = tend;
     rep.figure(f);
@@ -473,8 +513,9 @@ void run_formulation(const Context& ctx, CaseReport& rep, const Formulation& fm,
   std::string removed;
   for (std::size_t l = 0; l < res.size(); ++l) {
     for (const auto& f : simf[l]) impacts = impacts && std::isfinite(f.impact) && std::isfinite(f.plateau);
-    for (const auto& hh : res[l].h)
-      for (double x : hh) finite_levels = finite_levels && std::isfinite(x);
+    for (const auto* series : {&res[l].h, &res[l].h_floor})
+      for (const auto& hh : *series)
+        for (double x : hh) finite_levels = finite_levels && std::isfinite(x);
     lost = std::max(lost, 1 - res[l].mass.back() / res[l].mass.front());
     removed += fmt::format("{}{} at {}", removed.empty() ? "" : ", ", res[l].removed, res[l].level.label);
   }
