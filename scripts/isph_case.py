@@ -9,7 +9,8 @@ that measure ISPH outside `seiche validate` (isph-dam-break.sh, isph-preconditio
 options: --guard (walls.guard = "lennard_jones"), --laplacian NAME, --preconditioner jacobi|DROP,FILL,
          --frame-interval SECONDS, --shifting A (shifting.coefficient; default the product's, 2),
          --criterion NAME (free_surface.criterion), --cfl C (time.cfl; default the product's ISPH CFL, 0.05),
-         --interior F (free_surface.interior_fraction: only with scripts/patches/free-surface-interior-fraction.patch)
+         --interior F (free_surface.interior_fraction: only with scripts/patches/free-surface-interior-fraction.patch),
+         --seed S (the water's initial positions moved by at most 1e-6 dp, geometry[].jitter, with seed S)
 Run from the repository root."""
 import argparse
 import re
@@ -25,6 +26,7 @@ ap.add_argument('--shifting')
 ap.add_argument('--cfl')
 ap.add_argument('--interior')
 ap.add_argument('--criterion')
+ap.add_argument('--seed')
 a = ap.parse_args()
 
 if a.case == 'cavity':
@@ -57,6 +59,9 @@ if isph:
 t += '\n[shifting]\nmodel = "lind"\n' + (f'coefficient = {a.shifting}\n' if a.shifting else '')
 if a.cfl:
     t = t.replace('[time]\n', f'[time]\ncfl = {a.cfl}\n', 1)
+if a.seed:
+    t = t.replace('kind = "fluid"\n', f'kind = "fluid"\njitter = 1e-6\nseed = {a.seed}\n', 1)
+    assert 'jitter' in t
 fs = []
 if a.criterion:
     fs.append(f'criterion = "{a.criterion}"')

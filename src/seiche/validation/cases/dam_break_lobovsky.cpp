@@ -204,6 +204,7 @@ void run_formulation(const Context& ctx, CaseReport& rep, const Formulation& fm,
   // Measured figures.
   std::vector<SensorFigures> meas;
   for (const auto& s : sensors) meas.push_back(figures_of(pref.col("t_star"), pref.col(s)));
+  const SensorFigures meas_2L = figures_of(pref.col("t_star"), pref.col("sensor2L"));
 
   // Series errors: |p_sph(t*) - p_exp(t*)| at the measured samples with t* <= the end of the run.
   for (std::size_t k = 0; k < sensors.size(); ++k) {
@@ -252,7 +253,14 @@ void run_formulation(const Context& ctx, CaseReport& rep, const Formulation& fm,
     }
   }
   for (auto& row : rows) row.erase(row.begin() + 3), row.pop_back();
-  rep.text("Sensor figures (p in rho g H; in brackets Seiche's difference: impact as Delta t* and per cent):\n\n" +
+  rep.text((fm.primary() ? fmt::format("How far one measurement is from another: the measured run's sensor 2L, at the "
+                                       "height of sensor 2 (15 mm; its lateral place is not in the data's sources), has "
+                                       "the plateau {:.3f} against sensor 2's {:.3f} ({}), its first impact at t* {:.3f} "
+                                       "against {:.3f}.\n\n",
+                                       meas_2L.plateau, meas[1].plateau, rel(meas_2L.plateau, meas[1].plateau),
+                                       meas_2L.impact, meas[1].impact)
+                         : std::string()) +
+           "Sensor figures (p in rho g H; in brackets Seiche's difference: impact as Delta t* and per cent):\n\n" +
            md_table({"sensor", "series", "first impact t* (p > 0.1)", "peak, one sample", "peak, 10 ms mean",
                      "plateau, t* 6.5-7.15"},
                     rows));
@@ -285,14 +293,44 @@ void run_formulation(const Context& ctx, CaseReport& rep, const Formulation& fm,
                        "default of `probes.level`):\n\n",
                        tend) +
            level_table(&LobovskyRun::h, mae));
+  // Where the two readings part, at the finest level: from the first sample where the highest
+  // point is more than 0.1 H above the floor layer's top, the ranges of both and of the measurement.
+  std::vector<std::vector<std::string>> part;
+  {
+    const LobovskyRun& fr = res.back();
+    const auto& te = lref.col("t_star");
+    for (std::size_t k = 0; k < gauges.size(); ++k) {
+      std::size_t i0 = fr.tl.size();
+      for (std::size_t i = 0; i < fr.tl.size() && i0 == fr.tl.size(); ++i)
+        if (fr.h[k][i] - fr.h_floor[k][i] > 0.1) i0 = i;
+      if (i0 == fr.tl.size()) {
+        part.push_back({gauges[k], "never", "", "", ""});
+        continue;
+      }
+      double hlo = 1e30, hhi = -1e30, flo = 1e30, fhi = -1e30, mlo = 1e30, mhi = -1e30;
+      for (std::size_t i = i0; i < fr.tl.size(); ++i) {
+        hlo = std::min(hlo, fr.h[k][i]), hhi = std::max(hhi, fr.h[k][i]);
+        flo = std::min(flo, fr.h_floor[k][i]), fhi = std::max(fhi, fr.h_floor[k][i]);
+      }
+      const auto& he = lref.col(gauges[k]);
+      for (std::size_t i = 0; i < te.size(); ++i)
+        if (te[i] >= fr.tl[i0] && te[i] <= fr.tl.back()) mlo = std::min(mlo, he[i]), mhi = std::max(mhi, he[i]);
+      part.push_back({gauges[k], fmt::format("{:.2f}", fr.tl[i0]), fmt::format("{:.2f} - {:.2f}", hlo, hhi),
+                      fmt::format("{:.2f} - {:.2f}", flo, fhi), fmt::format("{:.2f} - {:.2f}", mlo, mhi)});
+    }
+  }
   rep.text("The same read as the top of the layer on the floor: scanning up the line from the bottom, the first point "
            "where the kernel sum falls below 1/2 (`probes.level[].surface = \"floor_layer\"`, new at stop 23; "
-           "DualSPHysics' GaugeSwl reads so). The two differ where the line crosses water twice. At H4 the wave thrown "
-           "back from the impact wall arrives from t* = 5.7 overturning, with air under it: the measured level rises to "
-           "0.75 H, the highest point follows it, and the floor layer stays mostly at 0.13-0.22 H, on the layer under the air. At H2 and H3 "
-           "from t* = 6.8 the highest point jumps to water thrown into the air (1.1-1.4 H at H2), which the measured "
-           "level does not show, and the floor layer follows the measurement:\n\n" +
-           level_table(&LobovskyRun::h_floor, mae_floor));
+           "DualSPHysics' GaugeSwl reads so):\n\n" +
+           level_table(&LobovskyRun::h_floor, mae_floor) +
+           "\nThe two readings part where the line crosses water twice. At " + res.back().level.label +
+           ", from the first sample where the highest point is more than 0.1 H above the floor layer's top to the end "
+           "(h/H, least - most):\n\n" +
+           md_table({"gauge", "from t*", "highest point", "floor layer", "measured"}, part) +
+           "\nAt H4 the wave thrown back from the impact wall arrives overturning, with air under it: the highest point "
+           "follows the measured rise and the floor layer stays on the thin layer under the air. At H2 and H3 the highest "
+           "point jumps to water thrown into the air, which the measured level does not show, and the floor layer stays "
+           "with the measurement (the figures of the gauges show both readings).\n");
 
   // Beside DualSPHysics (PEERS.md), sensor 1 and gauges H2, H4.
   if (fm.primary()) {
