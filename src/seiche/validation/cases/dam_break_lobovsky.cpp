@@ -327,10 +327,11 @@ void run_formulation(const Context& ctx, CaseReport& rep, const Formulation& fm,
            ", from the first sample where the highest point is more than 0.1 H above the floor layer's top to the end "
            "(h/H, least - most):\n\n" +
            md_table({"gauge", "from t*", "highest point", "floor layer", "measured"}, part) +
-           "\nAt H4 the wave thrown back from the impact wall arrives overturning, with air under it: the highest point "
-           "follows the measured rise and the floor layer stays on the thin layer under the air. At H2 and H3 the highest "
-           "point jumps to water thrown into the air, which the measured level does not show, and the floor layer stays "
-           "with the measurement (the figures of the gauges show both readings).\n");
+           "\nAt H2 the highest point jumps to water thrown into the air, which the measured level does not show, and "
+           "the floor layer stays near the measurement. At H3 the overturned wave lands on the gauge and both readings "
+           "rise above the measured level. At H4 the wave thrown back from the impact wall arrives overturning, with air "
+           "under it: the highest point follows the measured rise (but for single splashes) and the floor layer stays on "
+           "the thin layer under the air. The figures of the gauges show both readings.\n");
 
   // Beside DualSPHysics (PEERS.md), sensor 1 and gauges H2, H4.
   if (fm.primary()) {
