@@ -111,6 +111,15 @@ std::vector<Override> still_tank_2d_overrides(const Formulation& fm) {
   return ov;
 }
 
+std::vector<Override> dam_break_overrides(const Formulation& fm) {
+  std::vector<Override> ov = fm.overrides;
+  if (fm.key == "isph") {
+    ov.push_back({"isph.laplacian", std::string("morris")});
+    ov.push_back({"walls.guard", std::string("lennard_jones")});
+  }
+  return ov;
+}
+
 CaseSpec load_case(const std::filesystem::path& file, const std::vector<Override>& overrides) {
   if (overrides.empty()) return read_case_file(file.string());
   return read_case_text(case_text_with(file, overrides), file.string());

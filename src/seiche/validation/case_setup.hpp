@@ -57,6 +57,14 @@ std::vector<Formulation> pressure_formulations();
 double still_tank_2d_h_over_dp(const Formulation& fm);
 std::vector<Override> still_tank_2d_overrides(const Formulation& fm);
 
+// The Lobovsky dam break (validation/cases/dam_break_lobovsky_2d.toml) as each formulation runs
+// it, in the Lobovsky case and in the noise case alike: the formulation's keys; for ISPH also the
+// Morris Laplacian and the Lennard-Jones wall guard (isph.laplacian = "morris", walls.guard =
+// "lennard_jones"). Over four runs each at H/dp = 30 (scripts/isph-dam-break-seeds.sh, stop 23)
+// the consistent Laplacian stops at 0.22-0.24 s, at the surge's tip before any impact, and the
+// Morris Laplacian with the guard at 0.53-1.03 s, after the first impact (docs/formulations.md).
+std::vector<Override> dam_break_overrides(const Formulation& fm);
+
 // The case, read and validated like any case file, with the overrides applied.
 CaseSpec load_case(const std::filesystem::path& file, const std::vector<Override>& overrides = {});
 

@@ -75,9 +75,14 @@ struct LobovskyRun {
   std::vector<double> snap_t;
   std::string formulation;
   std::uint64_t removed = 0;  // particles that left the domain
+  std::string stopped;        // why the run stopped before the end (empty when it reached it)
+  double stop_time = NAN;     // t* where it stopped
 };
 
-LobovskyRun run_level(const Context& ctx, int n, bool snapshots, std::vector<Override> overrides = {}) {
+// One level. A run that becomes unstable throws, unless keep_on_stop: then what was sampled up to
+// the stop is returned, with the reason in `stopped`.
+LobovskyRun run_level(const Context& ctx, int n, bool snapshots, std::vector<Override> overrides = {},
+                      bool keep_on_stop = false) {
   overrides.push_back({"sph.dp", H / n});
   const CaseSpec spec = load_case(ctx.case_file("dam_break_lobovsky_2d.toml"), overrides);
   Stopwatch sw;
@@ -122,7 +127,14 @@ LobovskyRun run_level(const Context& ctx, int n, bool snapshots, std::vector<Ove
   sample(true);
   double next_p = dt_p, next_l = dt_l;
   while (sim.state().time < spec.end_time) {
-    sim.step();
+    try {
+      sim.step();
+    } catch (const RunError& e) {
+      if (!keep_on_stop) throw;
+      r.stopped = e.what();
+      r.stop_time = sim.state().time * tstar_per_s;
+      break;
+    }
     ++r.level.steps;
     const double t = sim.state().time;
     if (t >= next_p) {
@@ -158,6 +170,94 @@ struct References {
   ReferenceTable pressure, levels, dualsphysics;
 };
 
+// The measured series the figures plot: the pressure thinned to 2 kHz, and the levels.
+void write_measured(const std::filesystem::path& dir, const References& refs) {
+  const ReferenceTable& pref = refs.pressure;
+  const ReferenceTable& lref = refs.levels;
+  const std::vector<std::string> sensors = {"sensor1", "sensor2", "sensor3", "sensor4"};
+  const std::vector<std::string> gauges = {"H1", "H2", "H3", "H4"};
+  // The measured series, thinned to 2 kHz for plotting (every 10th sample of 20 kHz).
+  std::vector<std::vector<double>> cols(5);
+  const auto& te = pref.col("t_star");
+  for (std::size_t i = 0; i < te.size(); i += 10) {
+    cols[0].push_back(te[i]);
+    for (std::size_t k = 0; k < 4; ++k) cols[k + 1].push_back(pref.col(sensors[k])[i]);
+  }
+  write_csv((dir / "measured_pressure_2kHz.csv").string(), {"t_star", "sensor1", "sensor2", "sensor3", "sensor4"}, cols,
+            {"Lobovsky et al. (2014) run 5, every 10th sample (2 kHz), from validation/data/lobovsky2014_H300_pressure_run5.csv"});
+  std::vector<std::vector<double>> lc = {lref.col("t_star")};
+  for (const auto& gname : gauges) lc.push_back(lref.col(gname));
+  write_csv((dir / "measured_levels.csv").string(), {"t_star", "H1", "H2", "H3", "H4"}, lc,
+            {"Lobovsky et al. (2014) ETSIN 01, from validation/data/lobovsky2014_H300_water_level_ETSIN01.csv"});
+}
+
+// A formulation whose run stopped at H/dp = n (an unstable run: ISPH): what it reached, its
+// sensors' figures up to the stop beside the measured ones, its series and figures; the checks
+// missed. The finer levels are not run: each costs about eight times the one before.
+void report_stopped(const Context& ctx, CaseReport& rep, const Formulation& fm, const References& refs,
+                    const LobovskyRun& r, int n) {
+  const std::vector<std::string> sensors = {"sensor1", "sensor2", "sensor3", "sensor4"};
+  const double t_last = r.tp.empty() ? 0.0 : r.tp.back();
+  std::vector<std::vector<std::string>> rows;
+  int reached = 0;
+  for (std::size_t k = 0; k < sensors.size(); ++k) {
+    const SensorFigures m = figures_of(refs.pressure.col("t_star"), refs.pressure.col(sensors[k]));
+    const SensorFigures f = figures_of(r.tp, r.p[k]);
+    const bool hit = std::isfinite(f.impact);
+    reached += hit;
+    rows.push_back({fmt::format("{}", k + 1), fmt_num(m.impact, 4),
+                    hit ? fmt::format("{} ({:+.3f}, {})", fmt_num(f.impact, 4), f.impact - m.impact, rel(f.impact, m.impact))
+                        : "not reached",
+                    fmt_num(m.peak, 3), hit ? fmt_num(f.peak, 3) : "", fmt_num(m.peak_10ms, 3), hit ? fmt_num(f.peak_10ms, 3) : ""});
+  }
+  rep.text(fmt::format(
+      "### {}\n\nThe case file with the keys of {} changed. Formulation: {}\n\nThe run at {} stopped at t* = {:.2f} "
+      "(t = {:.4g} s), the measured plateau window being t* = {} to {}: {}\n\nWhat it reached before the stop, beside the "
+      "measured run (p in rho g H; in brackets the difference of the first impact, as Delta t* and per cent; the peaks "
+      "are those before the stop). The finer levels were not run: each costs about eight times the one before.\n\n",
+      fm.name, fm.name, r.formulation, r.level.label, r.stop_time, r.stop_time / tstar_per_s, plateau_t0, plateau_t1,
+      r.stopped) +
+           md_table({"sensor", "measured first impact t*", "Seiche first impact t*", "measured peak, one sample",
+                     "Seiche peak, one sample", "measured peak, 10 ms mean", "Seiche peak, 10 ms mean"},
+                    rows));
+  const auto dir = ctx.output_dir(rep.name);
+  write_measured(dir, refs);
+  const std::string sfx = "_" + fm.key;
+  std::vector<std::vector<double>> cols = {r.tp};
+  for (const auto& c : r.p) cols.push_back(c);
+  const auto csv = dir / fmt::format("pressure{}_{}.csv", sfx, n);
+  write_csv(csv.string(), {"t_star", "sensor1", "sensor2", "sensor3", "sensor4"}, cols,
+            {fmt::format("Seiche, {}, {}: p / (rho g H) at sensors 1-4, to the stop at t* = {:.3f}", fm.name,
+                         r.level.label, t_last)});
+  for (std::size_t k = 0; k < sensors.size(); ++k) {
+    FigureSpec f;
+    f.file = fmt::format("lobovsky_pressure_sensor{}{}.png", k + 1, sfx);
+    f.title = fmt::format("Lobovsky dam break, {}: pressure at sensor {}, to the stop", fm.name, k + 1);
+    f.xlabel = "t* = t sqrt(g/H)";
+    f.ylabel = "p / (rho g H)";
+    const SensorFigures sf = figures_of(r.tp, r.p[k]);
+    f.caption = fmt::format("Pressure at sensor {}, every sample (0.1 ms) of {} at {} up to its stop at t* = {:.2f}, "
+                            "noise included, and the measured run (2 kHz). The scale is clipped at 4 rho g H; the "
+                            "largest sample is {} rho g H.",
+                            k + 1, fm.name, r.level.label, r.stop_time, fmt_num(sf.peak, 3));
+    f.ymin = -1;
+    f.ymax = 4;
+    f.series.push_back({ctx.relative(dir / "measured_pressure_2kHz.csv"), "t_star", sensors[k], "measured (run 5)", "k-"});
+    f.series.push_back({ctx.relative(csv), "t_star", sensors[k], fmt::format("Seiche {}, {}", fm.name, r.level.label), "-"});
+    f.xmin = 2;
+    f.xmax = std::max(t_last, 3.0);
+    rep.figure(f);
+  }
+  const std::string who = fm.name + ": ";
+  for (std::size_t k = 0; k < sensors.size(); ++k)
+    rep.threshold(fmt::format("{}sensor {}: time of first impact and plateau", who, k + 1), "within 5 % and 10 %",
+                  fmt::format("the run at {} stopped at t* = {:.2f}{}", r.level.label, r.stop_time,
+                              std::isfinite(figures_of(r.tp, r.p[k]).impact) ? ", after the first impact" : ""),
+                  false, "see the text of this section and docs/formulations.md");
+  ctx.note(rep.name, fmt::format("{}{}: stopped at t* = {:.2f}, {} of 4 sensors reached", who, r.level.label, r.stop_time,
+                                 reached));
+}
+
 // One formulation at H/dp = 30, 60, 120: the tables, figures and checks; the primary (the case
 // file's WCSPH) also beside DualSPHysics and with the variants tried.
 void run_formulation(const Context& ctx, CaseReport& rep, const Formulation& fm, const References& refs) {
@@ -173,7 +273,7 @@ void run_formulation(const Context& ctx, CaseReport& rep, const Formulation& fm,
   for (std::size_t k = 0; k < ns.size(); ++k) {
     ctx.note(rep.name, fmt::format("{}H/dp = {} ...", who, ns[k]));
     try {
-      res.push_back(run_level(ctx, ns[k], k + 1 == ns.size(), fm.overrides));
+      res.push_back(run_level(ctx, ns[k], k + 1 == ns.size(), dam_break_overrides(fm), !fm.primary()));
     } catch (const std::exception& e) {  // a formulation that does not hold on this case
       if (fm.primary()) throw;
       ctx.note(rep.name, fmt::format("{}H/dp = {}: {}", who, ns[k], e.what()));
@@ -182,6 +282,10 @@ void run_formulation(const Context& ctx, CaseReport& rep, const Formulation& fm,
         rep.threshold(fmt::format("{}sensor {}: time of first impact and plateau", who, j + 1), "within 5 % and 10 %",
                       fmt::format("the run at H/dp = {} stopped", ns[k]), false,
                       "see the text of this section and docs/formulations.md");
+      return;
+    }
+    if (!res.back().stopped.empty()) {
+      report_stopped(ctx, rep, fm, refs, res.back(), ns[k]);
       return;
     }
     ctx.note(rep.name, fmt::format("{}H/dp = {}: {} particles, {} steps, {:.1f} s", who, ns[k], res.back().level.particles,
@@ -421,21 +525,7 @@ void run_formulation(const Context& ctx, CaseReport& rep, const Formulation& fm,
               {"Seiche, " + res[l].level.label + ": h / H at gauges H1-H4 (0 when dry), the highest wet point on the "
                "line (H1-H4) and the top of the layer on the floor (H1_floor-H4_floor), and fluid mass (kg/m)"});
   }
-  if (fm.primary()) {
-    // The measured series, thinned to 2 kHz for plotting (every 10th sample of 20 kHz).
-    std::vector<std::vector<double>> cols(5);
-    const auto& te = pref.col("t_star");
-    for (std::size_t i = 0; i < te.size(); i += 10) {
-      cols[0].push_back(te[i]);
-      for (std::size_t k = 0; k < 4; ++k) cols[k + 1].push_back(pref.col(sensors[k])[i]);
-    }
-    write_csv((dir / "measured_pressure_2kHz.csv").string(), {"t_star", "sensor1", "sensor2", "sensor3", "sensor4"}, cols,
-              {"Lobovsky et al. (2014) run 5, every 10th sample (2 kHz), from validation/data/lobovsky2014_H300_pressure_run5.csv"});
-    std::vector<std::vector<double>> lc = {lref.col("t_star")};
-    for (const auto& gname : gauges) lc.push_back(lref.col(gname));
-    write_csv((dir / "measured_levels.csv").string(), {"t_star", "H1", "H2", "H3", "H4"}, lc,
-              {"Lobovsky et al. (2014) ETSIN 01, from validation/data/lobovsky2014_H300_water_level_ETSIN01.csv"});
-  }
+  write_measured(dir, refs);  // every formulation's figures plot it (a run may leave WCSPH out)
   for (std::size_t k = 0; k < sensors.size(); ++k) {
     FigureSpec f;
     f.file = fmt::format("lobovsky_pressure_sensor{}{}.png", k + 1, sfx);

@@ -19,6 +19,13 @@ namespace {
 
 constexpr double g = 9.81, H = 0.5;
 
+// The repulsive walls' smoothing length. Their water rides on the boundary force a spacing off the
+// wall with its kernel support cut there: the pressure departs from the hydrostatic one over a
+// layer about a support thick, so the profile's error falls with the support (h / H), and at
+// h = 1.5 dp it is a fraction of that at the case file's 2 dp at the same H/dp (the section's
+// "Tried" line runs the finest level at 2 dp).
+constexpr double repulsive_h_over_dp = 1.5;
+
 struct TankResult {
   Level level;
   double ke_first = 0, ke_last = 0;  // mean kinetic energy over the first and the last quarter of the run
@@ -38,6 +45,7 @@ TankResult run_tank(const Context& ctx, const std::string& file, const std::stri
   // at the finer levels: compensated sums (time.compensated_sums), for the schemes that integrate
   // both (ISPH has its own projection step).
   if (fm.key != "isph") ov.push_back({"time.compensated_sums", true});
+  if (walls == "repulsive") ov.push_back({"sph.h_over_dp", repulsive_h_over_dp});
   ov.insert(ov.end(), extra.begin(), extra.end());
   ov.push_back({"sph.dp", dp});
   ov.push_back({"walls.model", walls});
@@ -52,7 +60,12 @@ TankResult run_tank(const Context& ctx, const std::string& file, const std::stri
   for (int d = 0; d < D; ++d) W[d] = spec.geometry[1].max[d];
   const double rho_g_H = spec.rho0 * g * H;
   const double t_end = spec.end_time, t_avg = 0.75 * t_end, dt_sample = t_end / 150;
-  std::unordered_map<std::uint32_t, std::pair<double, int>> p_sum;  // by particle id
+  // By particle id, over the last quarter: the sums of the pressure and of the height, and the count.
+  struct Sums {
+    double p = 0, z = 0;
+    int n = 0;
+  };
+  std::unordered_map<std::uint32_t, Sums> p_sum;
   auto ke = [&] {
     double e = 0;
     for (std::size_t i = 0; i < ps.size(); ++i)
@@ -68,8 +81,9 @@ TankResult run_tank(const Context& ctx, const std::string& file, const std::stri
       for (std::size_t i = 0; i < ps.size(); ++i)
         if (ps.is_fluid(i)) {
           auto& s = p_sum[ps.id[i]];
-          s.first += ps.p[i];
-          s.second += 1;
+          s.p += ps.p[i];
+          s.z += ps.pos[i][D - 1];
+          s.n += 1;
         }
   }
   int n1 = 0, n2 = 0;
@@ -86,9 +100,12 @@ TankResult run_tank(const Context& ctx, const std::string& file, const std::stri
     bool inside = true;
     for (int d = 0; d < D; ++d) inside = inside && ps.pos[i][d] > 0 && (d == D - 1 || ps.pos[i][d] < W[d]);
     r.escaped += !inside;
-    const auto it = p_sum.find(ps.id[i]);
-    const double p = it->second.first / it->second.second;
-    const double depth = H - ps.pos[i][D - 1];
+    // The mean pressure against the hydrostatic pressure at the mean height, both over the same
+    // samples: where the water still rocks (the repulsive walls) the height at the end alone
+    // would pair the mean pressure with one phase of the motion.
+    const Sums& s = p_sum.find(ps.id[i])->second;
+    const double p = s.p / s.n;
+    const double depth = H - s.z / s.n;
     acc.add(p - hydrostatic_pressure(depth, spec.rho0, g));
     r.depth.push_back(depth / H);
     r.p_rel.push_back(p / rho_g_H);
@@ -142,9 +159,12 @@ void run_family(const Context& ctx, CaseReport& rep, int dim, const std::string&
     // and Riemann SPH (about 21 neighbours: the square lattice rearranges after 0.4 s at H/dp = 40
     // and the water never settles), 2 dp for ISPH.
     // At H/dp = 40, the finest level before H/dp = 80 was added (an eighth of its cost).
-    const double h_other = still_tank_2d_h_over_dp(fm) == 2.0 ? 1.5 : 2.0;
-    tried(fmt::format("h = {} dp", fmt_num(h_other, 2)), fmt::format("with h = {} dp", h_other), 40,
-          {{"sph.h_over_dp", h_other}});
+    // The repulsive walls run at 1.5 dp (repulsive_h_over_dp): the case file's 2 dp at the finest level.
+    const bool rep_walls = walls == "repulsive";
+    const double h_here = rep_walls ? repulsive_h_over_dp : still_tank_2d_h_over_dp(fm);
+    const double h_other = h_here == 2.0 ? 1.5 : 2.0;
+    tried(fmt::format("h = {} dp{}", fmt_num(h_other, 2), rep_walls ? " (the case file's)" : ""),
+          fmt::format("with h = {} dp", h_other), rep_walls ? ns.back() : 40, {{"sph.h_over_dp", h_other}});
   }
   if (dim == 2 && !ctx.quick && fm.key == "riemann")  // the solver's pressure jump as published, the finest level
     tried("sph.riemann_hydrostatic_correction = false (the pressure jump of U* as Zhang et al. publish it)",
@@ -240,9 +260,11 @@ void run(const Context& ctx, CaseReport& rep) {
   rep.setup =
       "Still water, depth H = 0.5 m: a 2-D tank 1 m wide and a 3-D tank 0.25 m x 0.25 m, open at the top, started "
       "from the hydrostatic density; run for 1.5 s (2-D, 6.6 sqrt(H/g)) and 1.0 s (3-D). The pressure of each particle is averaged over "
-      "the last quarter of the run and compared with rho0 g (H - z), H the initial depth. Each wall condition: "
+      "the last quarter of the run (every 0.01 s in 2-D, 1/150 of the run) and compared with rho0 g (H - z) at its "
+      "height z averaged over the same samples, H the initial depth. Each wall condition: "
       "Adami et al. (2012) dummy particles, dynamic boundary particles (Crespo et al. 2007) and, in 2-D, repulsive "
-      "boundary particles (Monaghan & Kajtar 2009: one row at dp/2 spacing, K = c0^2/400). 2-D H/dp = 10, 20, 40, 80 "
+      "boundary particles (Monaghan & Kajtar 2009: one row at dp/2 spacing, K = c0^2/400; at h = 1.5 dp, where the "
+      "case file has 2 dp, for the error layer along the walls is about a support thick). 2-D H/dp = 10, 20, 40, 80 "
       "(ratio 2); 3-D H/dp = 10, 14, 20 (ratios 1.4 and 1.43, close to sqrt 2). WCSPH with each wall condition in "
       "2-D and 3-D, then Riemann SPH and ISPH in the 2-D tank with Adami walls.";
   rep.formulation = "Given per tank below (from the resolved case settings).";

@@ -129,7 +129,7 @@ void run(const Context& ctx, CaseReport& rep) {
     r.tank = run_probe(ctx, "hydrostatic_tank_2d.toml", ot, H_tank, dt_tank, 0);
     r.tank_noise = window_noise(r.tank, 0.75, 1.5);
     ctx.note(rep.name, fm.name + ": dam break ...");
-    std::vector<Override> od = fm.overrides;
+    std::vector<Override> od = dam_break_overrides(fm);
     od.push_back({"sph.dp", H_dam / n_dam});
     r.dam = run_probe(ctx, "dam_break_lobovsky_2d.toml", od, H_dam, dt_dam, 6.0 / tstar);
     r.dam_noise = window_noise(r.dam, 6.5 / tstar, 7.15 / tstar);
