@@ -6,7 +6,8 @@ that measure ISPH outside `seiche validate` (isph-dam-break.sh, isph-preconditio
   scripts/isph_case.py cavity OUT.toml   the Re = 100 cavity at L/dp = 100, Wendland C2 at
                                          h = 1.5 dp, the lid 3 dp thick over the side walls
   scripts/isph_case.py dam OUT.toml      the Lobovsky dam break at H/dp = 30
-options: --guard (walls.guard = "lennard_jones"), --laplacian NAME, --preconditioner jacobi|DROP,FILL,
+options: --guard (walls.guard = "lennard_jones"), --laplacian NAME, --surface NAME (isph.surface_condition),
+         --preconditioner jacobi|DROP,FILL,
          --frame-interval SECONDS, --shifting A (shifting.coefficient; default the product's, 2),
          --criterion NAME (free_surface.criterion), --cfl C (time.cfl; default the product's ISPH CFL, 0.05),
          --interior F (free_surface.interior_fraction: only with scripts/patches/free-surface-interior-fraction.patch),
@@ -20,6 +21,7 @@ ap.add_argument('case', choices=['cavity', 'dam'])
 ap.add_argument('out')
 ap.add_argument('--guard', action='store_true')
 ap.add_argument('--laplacian')
+ap.add_argument('--surface')
 ap.add_argument('--preconditioner')
 ap.add_argument('--frame-interval')
 ap.add_argument('--shifting')
@@ -49,6 +51,8 @@ if a.guard:
 isph = []
 if a.laplacian:
     isph.append(f'laplacian = "{a.laplacian}"')
+if a.surface:
+    isph.append(f'surface_condition = "{a.surface}"')
 if a.preconditioner == 'jacobi':
     isph.append('preconditioner = "jacobi"')
 elif a.preconditioner:

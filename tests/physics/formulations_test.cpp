@@ -126,6 +126,29 @@ TEST(Formulations, IsphBottomPressureConvergesWithResolution) {
   EXPECT_LT(ea / eb, 2.7);
 }
 
+// The missing-volume free surface (isph.surface_condition = "missing_volume", with the Morris
+// Laplacian that it needs): the top particles are unknowns and p = 0 lies in the air above them;
+// the water stays at rest.
+TEST(Formulations, IsphMissingVolumeHoldsTheStillTank) {
+  Edits e = isph_edits("0.025", "1.0");
+  e.push_back({"[walls]", "[isph]\nlaplacian = \"morris\"\nsurface_condition = \"missing_volume\"\n\n[walls]"});
+  const CaseSpec c = edited_case(source("cases/hydrostatic_2d.toml"), e);
+  ASSERT_EQ(c.ppe_surface, PpeSurface::MissingVolume);
+  const TankResult r = run_tank(c, 1.0);
+  std::printf("isph, missing volume, dp 0.025: probe at the floor %.4f rho g H, bottom row %.4f rho g (H - y), |u|max %.3g m/s\n",
+              r.probe_bottom, r.bottom_row, r.vmax);
+  // Measured at 1 s: probe at the floor 1.0301 rho g H, bottom row 1.0308 rho g (H - y): p = 0 lies
+  // 0.62 dp above the water's top (H), where the top row's missing neighbours would be; with p = 0
+  // on the top row the column is short by dp/2 (IsphHoldsTheStillTank). First order in dp either way.
+  EXPECT_GT(r.bottom_row, 1.0);
+  EXPECT_LT(r.bottom_row, 1 + c.dp / r.H);
+  EXPECT_NEAR(r.probe_bottom, r.bottom_row, 0.01);
+  // Measured |u|max 5.1e-4 m/s, 2.3e-4 of sqrt(g H).
+  EXPECT_LT(r.vmax, 2e-3);
+  EXPECT_EQ(r.escaped, 0u);
+  EXPECT_EQ(r.removed, 0u);
+}
+
 TEST(Formulations, RiemannHoldsTheStillTank) {
   for (const char* solver : {"zhang_limited", "parshikov_medin"}) {
     SCOPED_TRACE(solver);

@@ -197,6 +197,20 @@ TEST(FormulationParse, BoundsAndChoices) {
                  "shifting.coefficient", "must be at most 10");
 }
 
+TEST(FormulationParse, IsphSurfaceCondition) {
+  EXPECT_EQ(read_case_text(with("scheme = \"isph\""), "ok.toml").ppe_surface, PpeSurface::Dirichlet);  // the default
+  const CaseSpec mv = read_case_text(
+      with("scheme = \"isph\"", "[isph]\nlaplacian = \"morris\"\nsurface_condition = \"missing_volume\"\n"), "ok.toml");
+  EXPECT_EQ(mv.ppe_surface, PpeSurface::MissingVolume);
+  expect_refused(with("scheme = \"isph\"", "[isph]\nsurface_condition = \"missing_volume\"\n"), "isph.surface_condition",
+                 "needs isph.laplacian = \"morris\"");  // with the default, consistent Laplacian
+  const Failure bad = error_of(with("scheme = \"isph\"", "[isph]\nsurface_condition = \"air\"\n"));
+  EXPECT_EQ(bad.key, "isph.surface_condition");
+  EXPECT_TRUE(contains(bad.message, "missing_volume")) << bad.message;  // the choices are listed
+  expect_refused(with("", "[isph]\nsurface_condition = \"dirichlet\"\n"), "isph.surface_condition",
+                 "applies to sph.scheme = \"isph\" only");
+}
+
 TEST(FormulationParse, WallAndViscosityCorrectionsNeedWhatTheyCorrect) {
   // The extrapolated ghost velocity is a no-slip Adami wall's; the lattice correction the laminar
   // viscosity's: elsewhere the key would do nothing, so it is an error that names it.

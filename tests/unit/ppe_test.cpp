@@ -151,3 +151,45 @@ TEST(PpeLaplacian, ConsistentFormIsExactForLinearFieldsWhereTheSupportIsCut) {
     }
   }
 }
+
+// The missing-volume free surface (PpeSurface::MissingVolume): C_full, the coefficient sum of a full
+// lattice, is what a lattice's interior particle sums, so that its air coefficient is zero; on the
+// edge row of the lattice (the support cut by a straight surface one half-spacing beyond it)
+// about a third of the coefficient is missing, and the air takes it.
+TEST(PpeLaplacian, MissingVolumeAirCoefficient) {
+  WendlandC2<2> kern(static_cast<real>(kH));
+  const real eta2 = real(0.01 * kH * kH), support2 = real(kSupport * kSupport);
+  const double full = ppe_full_lattice_sum<2>(kern, kDp, kSupport, 1.0, double(eta2));
+  ASSERT_LT(full, 0);
+  for (const double jitter : {0.0, 0.1}) {
+    SCOPED_TRACE(jitter);
+    auto c = make_cloud<2>(kN, kDp, jitter, kSupport, false);
+    const auto& ps = c.ps;
+    double interior_max = 0, edge_min = 1, edge_max = 0;
+    for (int cell = 0; cell < c.cells.cell_count(); ++cell) {
+      NeighborRange<2> R[CellList<2>::max_ranges];
+      const int nr = c.cells.neighbor_ranges(cell, R);
+      for (std::uint32_t a = c.cells.begin(cell); a < c.cells.end(cell); ++a) {
+        double sum_c = 0;
+        for_each_neighbor<2>(ps.pos[a], R, nr, ps.pos.data(), support2, [&](std::uint32_t b, const Vec<2>& dx, real r2) {
+          if (b == a) return;
+          sum_c += ppe_laplacian_coefficient(ps.mass[b], ps.rho[a], ps.rho[b], r2 * kern.F(std::sqrt(r2)), r2, eta2);
+          (void)dx;
+        });
+        const double frac = ppe_air_coefficient(sum_c, full) / full;  // >= 0: the share of the support that is air
+        EXPECT_GE(frac, 0.0);
+        const double x = ps.pos[a][0], y = ps.pos[a][1];
+        const double lo = kSupport + kDp, hi = kN * kDp - kSupport - kDp;
+        if (x > lo && x < hi && y > lo && y < hi) interior_max = std::max(interior_max, frac);
+        if (x < kDp && y > lo && y < hi) edge_min = std::min(edge_min, frac), edge_max = std::max(edge_max, frac);
+      }
+    }
+    std::printf("jitter %.2f: air share, interior <= %.3g; edge row %.3g - %.3g\n", jitter, interior_max, edge_min, edge_max);
+    if (jitter == 0) EXPECT_LT(interior_max, 1e-5) << "a full lattice has no missing volume";
+    else EXPECT_LT(interior_max, 0.25) << "disorder leaves little room inside";
+    // Measured: 0.339 on the lattice's edge row (the half-plane beyond it, less the particles on its
+    // own line, which lie on the cut); 0.25 - 0.41 jittered by 0.1 dp.
+    EXPECT_GT(edge_min, jitter == 0 ? 0.3 : 0.2);
+    EXPECT_LT(edge_max, jitter == 0 ? 0.4 : 0.5);
+  }
+}

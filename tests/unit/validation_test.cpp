@@ -271,6 +271,31 @@ TEST(ValidationCaseSetup, OverridesReachTheCaseSpec) {
       << "a key the overridden walls do not take is refused, as in a file";
 }
 
+// The dam break as each formulation of the report runs it: ISPH with the Morris Laplacian and the
+// wall guard (the keys that carry it past the first impact, docs/formulations.md), the others as
+// their formulation sets them.
+TEST(ValidationCaseSetup, DamBreakKeysPerFormulation) {
+  const auto file = std::string(SEICHE_SOURCE_DIR) + "/validation/cases/dam_break_lobovsky_2d.toml";
+  for (const Formulation& fm : pressure_formulations()) {
+    const CaseSpec c = load_case(file, dam_break_overrides(fm));
+    if (fm.key == "isph") {
+      EXPECT_EQ(c.scheme, SchemeKind::Isph);
+      EXPECT_EQ(c.ppe_laplacian, PpeLaplacian::Morris);
+      EXPECT_EQ(c.ppe_surface, PpeSurface::MissingVolume);
+      EXPECT_GT(c.guard_strength, 0);
+    } else {
+      EXPECT_NE(c.scheme, SchemeKind::Isph) << fm.key;
+      EXPECT_EQ(c.guard_strength, 0) << fm.key << ": the case file has no guard";
+    }
+  }
+  const std::vector<Formulation> fms = pressure_formulations();
+  const Formulation& isph = fms.back();
+  ASSERT_EQ(isph.key, "isph");
+  EXPECT_EQ(load_case(file, isph.overrides).ppe_laplacian, PpeLaplacian::Consistent)
+      << "the formulation's own keys keep the product's default Laplacian; only the dam break changes it";
+  EXPECT_EQ(load_case(file, isph.overrides).ppe_surface, PpeSurface::Dirichlet);
+}
+
 TEST(ValidationReport, MarkdownTablesEscapePipes) {
   EXPECT_EQ(md_cell("|P|/M"), "\\|P\\|/M");
   const std::string t = md_table({"a", "b"}, {{"1", "|x|"}});

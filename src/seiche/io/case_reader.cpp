@@ -550,6 +550,12 @@ void read_formulation(Reader& r, CaseSpec& c) {
                                                 {{"ilut", PreconditionerKind::IncompleteLU}, {"jacobi", PreconditionerKind::Jacobi}});
     c.ppe_laplacian = pick<PpeLaplacian>(r, "isph.laplacian", "consistent",
                                          {{"consistent", PpeLaplacian::Consistent}, {"morris", PpeLaplacian::Morris}});
+    c.ppe_surface = pick<PpeSurface>(r, "isph.surface_condition", "dirichlet",
+                                     {{"dirichlet", PpeSurface::Dirichlet}, {"missing_volume", PpeSurface::MissingVolume}});
+    if (c.ppe_surface == PpeSurface::MissingVolume && c.ppe_laplacian != PpeLaplacian::Morris)
+      r.fail("isph.surface_condition",
+             "\"missing_volume\" needs isph.laplacian = \"morris\": the consistent Laplacian's correction sees the "
+             "particles of the support only, not the air, and with it a still tank's solve fails (docs/formulations.md)");
     p.tolerance = r.real_or("isph.tolerance", 1e-6);
     p.max_iterations = static_cast<int>(r.integer_or("isph.max_iterations", 1000));
     p.retry = r.boolean_or("isph.retry", true);
@@ -564,7 +570,7 @@ void read_formulation(Reader& r, CaseSpec& c) {
     else
       refuse(r, "isph", {"gmres_restart"}, "applies to isph.solver = \"gmres\" only");
   } else {
-    refuse(r, "isph", {"solver", "preconditioner", "laplacian", "tolerance", "max_iterations", "gmres_restart", "ilut_drop_tolerance",
+    refuse(r, "isph", {"solver", "preconditioner", "laplacian", "surface_condition", "tolerance", "max_iterations", "gmres_restart", "ilut_drop_tolerance",
                      "ilut_fill_factor", "retry"},
            "applies to sph.scheme = \"isph\" only");
   }

@@ -133,6 +133,13 @@ std::vector<KeySpec> make_schema() {
                           "support is cut, at the free surface; Schwaiger 2008, Fatehi & Manzari 2011). With `morris` a "
                           "hydrostatic column's top layers drift (docs/formulations.md)."),
                       {"consistent", "morris"}));
+  s.push_back(choices(key("isph.surface_condition", VT::String, "dirichlet", "",
+                          "The free surface of the pressure equation: `dirichlet` (p = 0 on the particles the free-surface "
+                          "criterion flags, Lind et al. 2012) or `missing_volume` (every fluid particle an unknown, the part "
+                          "of its support that no particle fills taken as air at p = 0, and no divergence source on the "
+                          "flagged particles: a particle flagged inside the water takes about its neighbours' pressure instead "
+                          "of being a p = 0 pocket; docs/formulations.md)."),
+                      {"dirichlet", "missing_volume"}));
   s.push_back(key("isph.tolerance", VT::Real, "1e-6", "-",
                   "Relative residual |A p - b| / |b| at which the pressure solve stops."));
   s.back().greater_than = 0.0;

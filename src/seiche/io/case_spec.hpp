@@ -61,6 +61,7 @@ struct CaseSpec {
   // [isph], [free_surface], [shifting]
   PressureSolverSettings pressure_solver;
   PpeLaplacian ppe_laplacian = PpeLaplacian::Consistent;
+  PpeSurface ppe_surface = PpeSurface::Dirichlet;  // isph.surface_condition
   FreeSurfaceCriterion free_surface_criterion = FreeSurfaceCriterion::Divergence;
   double free_surface_threshold = 1.5;
   ShiftingModel shifting = ShiftingModel::None;
@@ -156,6 +157,7 @@ IsphSettings<D> CaseSpec::isph_settings() const {
   s.guard_strength = static_cast<real>(guard_strength);
   s.solver = pressure_solver;
   s.laplacian = ppe_laplacian;
+  s.surface = ppe_surface;
   s.free_surface = {free_surface_criterion, static_cast<real>(free_surface_threshold)};
   return s;
 }

@@ -282,6 +282,9 @@ template <int D>
 Isph<D>::Isph(const IsphSettings<D>& s, std::vector<Motion<D>> motions) : s_(s), motions_(std::move(motions)) {
   s_.laminar_scale = laminar_scale(s_.viscosity_lattice_correction && s_.viscosity == ViscosityKind::Laminar, s_.kernel,
                                     double(s_.h) / double(s_.dp), D);
+  with_kernel<D>(s_.kernel, s_.h, [&](const auto& kern) {
+    full_sum_ = ppe_full_lattice_sum<D>(kern, double(s_.dp), double(s_.support()), double(s_.rho0), double(s_.eta2()));
+  });
 }
 
 template <int D>
@@ -353,6 +356,9 @@ double Isph<D>::time_step(const ParticleSet<D>& ps, const TimeStepLimits& lim, d
 //  - fluid particle, not at the surface: sum_b c_ab (p_a - p_b) = div u*_a / dt (physics/ppe.hpp),
 //    scaled to a unit diagonal; surface neighbours (p = 0) drop out;
 //  - free-surface particle: p_a = 0;
+//  - with isph.surface_condition = "missing_volume" (PpeSurface::MissingVolume, physics/ppe.hpp)
+//    every fluid particle has the row above plus c_air p_a, the unfilled part of its support
+//    taken as air at p = 0, and a free-surface particle's row has no source;
 //  - wall particle with fluid near: p_w - sum_f W_wf p_f / sum_f W_wf = (g - a_w) . sum_f rho_f r_wf W_wf / sum_f W_wf
 //    (Adami et al. 2012, eq. 27); without: p_w = 0.
 template <int D>
@@ -365,6 +371,7 @@ void Isph<D>::solve_pressure(const CellList<D>& cells, ParticleSet<D>& ps, doubl
   std::vector<double> scale(n, 0.0);  // the diagonal a fluid row was divided by
   std::vector<std::vector<PairTerm<D>>> scratch(static_cast<std::size_t>(omp_get_max_threads()));
   const bool consistent = s_.laplacian == PpeLaplacian::Consistent;
+  const bool air = s_.surface == PpeSurface::MissingVolume;  // else p = 0 on the flagged particles
   Eigen::VectorXd b(static_cast<Eigen::Index>(n)), x(static_cast<Eigen::Index>(n));
   std::vector<Vec<D>> wall_ustar(n, Vec<D>::zero());  // u_w + dt (g - a_w)
   for (std::size_t i = 0; i < n; ++i)
@@ -378,7 +385,7 @@ void Isph<D>::solve_pressure(const CellList<D>& cells, ParticleSet<D>& ps, doubl
         std::vector<RowEntry>& row = rows[a];
         row.clear();
         const auto ia = static_cast<Eigen::Index>(a);
-        if (ps.is_fluid(a) && surf[a]) {  // Dirichlet p = 0
+        if (ps.is_fluid(a) && surf[a] && !air) {  // Dirichlet p = 0
           row.push_back({static_cast<int>(a), 1.0});
           b[ia] = 0;
           x[ia] = 0;
@@ -407,7 +414,7 @@ void Isph<D>::solve_pressure(const CellList<D>& cells, ParticleSet<D>& ps, doubl
             const real c = ppe_laplacian_coefficient(ps.mass[nb], ps.rho[a], ps.rho[nb], r2 * F, r2, eta2);
             sum_c += c;
             s_a += dx * c;
-            pairs.push_back({static_cast<int>(nb), double(c), gW * V, fl && surf[nb] != 0});
+            pairs.push_back({static_cast<int>(nb), double(c), gW * V, fl && surf[nb] != 0 && !air});
           });
           if (!(sum_c < 0)) {  // no neighbour at all: keep the pressure at zero
             row.push_back({static_cast<int>(a), 1.0});
@@ -430,9 +437,10 @@ void Isph<D>::solve_pressure(const CellList<D>& cells, ParticleSet<D>& ps, doubl
             if (!pt.dirichlet) row.push_back({pt.b, off});
           }
           if (!(std::fabs(diag) > 0)) diag = sum_c;
+          if (air) diag += ppe_air_coefficient(sum_c, full_sum_);  // the unfilled support: air at p = 0
           for (auto& e : row) e.value /= diag;  // unit diagonal
           row.push_back({static_cast<int>(a), 1.0});
-          b[ia] = div / dt / diag;
+          b[ia] = air && surf[a] ? 0.0 : div / dt / diag;  // a flagged particle's cut support: no source
           scale[a] = diag;
         } else {
           double w = 0, rhs = 0;
@@ -442,7 +450,7 @@ void Isph<D>::solve_pressure(const CellList<D>& cells, ParticleSet<D>& ps, doubl
             const double W = kern.W(std::sqrt(r2));
             w += W;
             rhs += double(dot(g, dx)) * ps.rho[f] * W;
-            if (!surf[f]) row.push_back({static_cast<int>(f), -W});
+            if (!surf[f] || air) row.push_back({static_cast<int>(f), -W});
           });
           if (!(w > 0)) {
             row.clear();

@@ -75,6 +75,7 @@ struct IsphSettings {
   real guard_strength = 0;  // D of the Lennard-Jones wall guard (boundaries/wall_guard.hpp); 0: off
   PressureSolverSettings solver;
   PpeLaplacian laplacian = PpeLaplacian::Consistent;
+  PpeSurface surface = PpeSurface::Dirichlet;  // physics/ppe.hpp
   FreeSurfaceSettings free_surface;
 
   real support() const { return kernel_support_factor(kernel) * h; }
@@ -128,6 +129,7 @@ class Isph {
   mutable std::vector<Vec<D>> guard_;  // the wall guard's acceleration of each particle at r^n
   IsphSettings<D> s_;
   std::vector<Motion<D>> motions_;
+  double full_sum_ = 0;  // C_full of physics/ppe.hpp (PpeSurface::MissingVolume)
 };
 
 }  // namespace seiche

@@ -116,6 +116,7 @@ std::vector<Override> dam_break_overrides(const Formulation& fm) {
   if (fm.key == "isph") {
     ov.push_back({"isph.laplacian", std::string("morris")});
     ov.push_back({"walls.guard", std::string("lennard_jones")});
+    ov.push_back({"isph.surface_condition", std::string("missing_volume")});
   }
   return ov;
 }
@@ -151,13 +152,18 @@ std::string formulation_text(const CaseSpec& c) {
   std::string s;
   if (isph) {
     s = fmt::format("ISPH, projection method (seed eqs. 22-23), pressure Poisson equation with the {} Laplacian, {} "
-                    "with {} preconditioner{}, tolerance {:.3g}; free surface (p = 0) where {}; time step of Violeau "
-                    "& Leroy (2015)",
+                    "with {} preconditioner{}, tolerance {:.3g}; {}; time step of Violeau & Leroy (2015)",
                     c.ppe_laplacian == PpeLaplacian::Consistent ? "consistent (renormalised)" : "Morris",
                     c.pressure_solver.solver == LinearSolverKind::BiCGSTAB ? "BiCGSTAB" : "GMRES",
                     c.pressure_solver.preconditioner == PreconditionerKind::IncompleteLU ? "an incomplete-LU" : "a Jacobi",
                     retry_text(c.pressure_solver), c.pressure_solver.tolerance,
-                    free_surface_rule(c.free_surface_criterion, c.free_surface_threshold));
+                    c.ppe_surface == PpeSurface::Dirichlet
+                        ? fmt::format("free surface (p = 0) where {}",
+                                      free_surface_rule(c.free_surface_criterion, c.free_surface_threshold))
+                        : fmt::format("free surface by the missing volume (isph.surface_condition: the part of each "
+                                      "particle's support that no particle fills is air at p = 0; no divergence source "
+                                      "where {})",
+                                      free_surface_rule(c.free_surface_criterion, c.free_surface_threshold)));
   } else {
     s = c.scheme == SchemeKind::Riemann
             ? fmt::format("Riemann SPH ({}; seed eqs. 20-21)", c.riemann_solver == RiemannSolverKind::ZhangLimited

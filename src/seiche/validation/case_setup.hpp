@@ -59,10 +59,12 @@ std::vector<Override> still_tank_2d_overrides(const Formulation& fm);
 
 // The Lobovsky dam break (validation/cases/dam_break_lobovsky_2d.toml) as each formulation runs
 // it, in the Lobovsky case and in the noise case alike: the formulation's keys; for ISPH also the
-// Morris Laplacian and the Lennard-Jones wall guard (isph.laplacian = "morris", walls.guard =
-// "lennard_jones"). Over four runs each at H/dp = 30 (scripts/isph-dam-break-seeds.sh, stop 23)
-// the consistent Laplacian stops at 0.22-0.24 s, at the surge's tip before any impact, and the
-// Morris Laplacian with the guard at 0.53-1.03 s, after the first impact (docs/formulations.md).
+// Morris Laplacian, the Lennard-Jones wall guard and the missing-volume free surface
+// (isph.laplacian = "morris", walls.guard = "lennard_jones", isph.surface_condition =
+// "missing_volume"). Over four runs each at H/dp = 30 (scripts/isph-dam-break-seeds.sh) the
+// consistent Laplacian stops at 0.22-0.24 s, at the surge's tip before any impact, the Morris
+// Laplacian with the guard at 0.53-1.03 s, and with the missing volume as well at 0.61-1.31 s,
+// three of the four past 1.18 s (docs/formulations.md).
 std::vector<Override> dam_break_overrides(const Formulation& fm);
 
 // The case, read and validated like any case file, with the overrides applied.
