@@ -205,20 +205,28 @@ void report_stopped(const Context& ctx, CaseReport& rep, const Formulation& fm, 
     const SensorFigures f = figures_of(r.tp, r.p[k]);
     const bool hit = std::isfinite(f.impact);
     reached += hit;
+    // The plateau over the window, or over the part of it before the stop.
+    std::string plateau;
+    if (t_last >= plateau_t1) plateau = fmt::format("{} ({})", fmt_num(f.plateau, 3), rel(f.plateau, m.plateau));
+    else if (std::isfinite(f.plateau))
+      plateau = fmt::format("{} ({}; t* 6.5-{:.2f} only)", fmt_num(f.plateau, 3), rel(f.plateau, m.plateau), t_last);
     rows.push_back({fmt::format("{}", k + 1), fmt_num(m.impact, 4),
                     hit ? fmt::format("{} ({:+.3f}, {})", fmt_num(f.impact, 4), f.impact - m.impact, rel(f.impact, m.impact))
                         : "not reached",
-                    fmt_num(m.peak, 3), hit ? fmt_num(f.peak, 3) : "", fmt_num(m.peak_10ms, 3), hit ? fmt_num(f.peak_10ms, 3) : ""});
+                    fmt_num(m.peak, 3), hit ? fmt_num(f.peak, 3) : "", fmt_num(m.peak_10ms, 3), hit ? fmt_num(f.peak_10ms, 3) : "",
+                    fmt_num(m.plateau, 3), plateau});
   }
   rep.text(fmt::format(
       "### {}\n\nThe case file with the keys of {} changed. Formulation: {}\n\nThe run at {} stopped at t* = {:.2f} "
       "(t = {:.4g} s), the measured plateau window being t* = {} to {}: {}\n\nWhat it reached before the stop, beside the "
       "measured run (p in rho g H; in brackets the difference of the first impact, as Delta t* and per cent; the peaks "
-      "are those before the stop). The finer levels were not run: each costs about eight times the one before.\n\n",
+      "are those before the stop; the plateau in brackets against the measured one). The finer levels were not run: each "
+      "costs about eight times the one before.\n\n",
       fm.name, fm.name, r.formulation, r.level.label, r.stop_time, r.stop_time / tstar_per_s, plateau_t0, plateau_t1,
       r.stopped) +
            md_table({"sensor", "measured first impact t*", "Seiche first impact t*", "measured peak, one sample",
-                     "Seiche peak, one sample", "measured peak, 10 ms mean", "Seiche peak, 10 ms mean"},
+                     "Seiche peak, one sample", "measured peak, 10 ms mean", "Seiche peak, 10 ms mean",
+                     "measured plateau, t* 6.5-7.15", "Seiche plateau"},
                     rows));
   const auto dir = ctx.output_dir(rep.name);
   write_measured(dir, refs);

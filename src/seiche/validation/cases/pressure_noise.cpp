@@ -91,13 +91,23 @@ ProbeRun run_probe(const Context& ctx, const std::string& file, std::vector<Over
   return r;
 }
 
-// The noise of the samples with t in [t0, t1]; NaN when the run did not get there.
+// The noise of the samples with t in [t0, t1]; NaN when the run did not get to t1 (a run that
+// stopped after the window has its noise measured).
 double window_noise(const ProbeRun& r, double t0, double t1) {
-  if (!r.error.empty()) return std::numeric_limits<double>::quiet_NaN();
+  if (r.t.empty() || (!r.error.empty() && r.t.back() < t1)) return std::numeric_limits<double>::quiet_NaN();
   std::vector<double> p;
   for (std::size_t i = 0; i < r.t.size(); ++i)
     if (r.t[i] >= t0 && r.t[i] <= t1) p.push_back(std::isfinite(r.p[i]) ? r.p[i] : 0.0);
   return p.size() >= 2 * window ? noise_about_moving_mean(p) : std::numeric_limits<double>::quiet_NaN();
+}
+
+// A table cell: the noise, "stopped" when the run did not cover the window, and a run that
+// stopped after it said so (t_unit: the time unit's factor, t* per s or 1).
+std::string noise_cell(const ProbeRun& r, double noise, double t_unit) {
+  if (!std::isfinite(noise)) return "stopped";
+  if (r.error.empty()) return fmt_pct(noise);
+  return fmt::format("{} (stopped after the window, at {} = {:.2f})", fmt_pct(noise), t_unit == 1.0 ? "t" : "t*",
+                     r.simulated * t_unit);
 }
 
 void run(const Context& ctx, CaseReport& rep) {
@@ -143,7 +153,7 @@ void run(const Context& ctx, CaseReport& rep) {
   for (const auto& r : rows) {
     const double per_s = r.dam.wall_seconds / std::max(r.dam.simulated, 1e-12);
     t.push_back({fmt::format("H/dp = {} (tank), {} (dam break)", n_tank, n_dam), r.fm.name,
-                 r.tank.error.empty() ? fmt_pct(r.tank_noise) : "stopped", r.dam.error.empty() ? fmt_pct(r.dam_noise) : "stopped",
+                 noise_cell(r.tank, r.tank_noise, 1.0), noise_cell(r.dam, r.dam_noise, tstar),
                  fmt::format("{} steps, {}", r.dam.steps, fmt_secs(r.dam.wall_seconds)),
                  r.dam.error.empty() ? fmt_secs(per_s)
                                      : fmt::format("{} (stopped at t* = {:.2f})", fmt_secs(per_s), r.dam.simulated * tstar),
