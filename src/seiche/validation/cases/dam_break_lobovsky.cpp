@@ -598,7 +598,8 @@ void run_formulation(const Context& ctx, CaseReport& rep, const Formulation& fm,
 
   // What was tried: other wall conditions, viscosity, diffusion and sound speed, each changed
   // alone at H/dp = 30 (the coarsest level, so that they cost little), beside the case file's.
-  if (fm.primary()) {
+  // Not in a quick run (its checks are not judged; the full run shows the table).
+  if (fm.primary() && !ctx.quick) {
     struct Variant {
       std::string what;
       std::vector<Override> overrides;
@@ -630,7 +631,7 @@ void run_formulation(const Context& ctx, CaseReport& rep, const Formulation& fm,
   }
 
   // Checks.
-  const std::string tried = fm.primary() ? "resolution (the convergence tables) and the variants of the table 'What was tried'"
+  const std::string tried = fm.primary() && !ctx.quick ? "resolution (the convergence tables) and the variants of the table 'What was tried'"
                                          : "resolution (the tables of this section)";
   const auto& ff = simf.back();
   for (std::size_t k = 0; k < sensors.size(); ++k) {
