@@ -5,7 +5,7 @@ that measure ISPH outside `seiche validate` (isph-dam-break.sh, isph-preconditio
 
   scripts/isph_case.py cavity OUT.toml   the Re = 100 cavity at L/dp = 100, Wendland C2 at
                                          h = 1.5 dp, the lid 3 dp thick over the side walls
-  scripts/isph_case.py dam OUT.toml      the Lobovsky dam break at H/dp = 30
+  scripts/isph_case.py dam OUT.toml      the Lobovsky dam break at H/dp = 30 (--resolution N: H/dp = N)
 options: --guard (walls.guard = "lennard_jones"), --laplacian NAME, --surface NAME (isph.surface_condition),
          --preconditioner jacobi|DROP,FILL,
          --frame-interval SECONDS, --shifting A (shifting.coefficient; default the product's, 2),
@@ -29,6 +29,7 @@ ap.add_argument('--cfl')
 ap.add_argument('--interior')
 ap.add_argument('--criterion')
 ap.add_argument('--seed')
+ap.add_argument('--resolution', type=int, help='dam: H/dp (default 30)')
 a = ap.parse_args()
 
 if a.case == 'cavity':
@@ -40,7 +41,7 @@ if a.case == 'cavity':
 else:
     t = open('validation/cases/dam_break_lobovsky_2d.toml').read()
     t = t.replace('[sph]\n', '[sph]\nscheme = "isph"\n', 1)
-    t = re.sub(r'\ndp = [0-9.e-]+', '\ndp = 0.01', t, count=1)  # H/dp = 30
+    t = re.sub(r'\ndp = [0-9.e-]+', f'\ndp = {0.3 / (a.resolution or 30):.6g}', t, count=1)  # H/dp = 30 by default
     t = re.sub(r'density_diffusion = "[a-z_]+"', 'density_diffusion = "none"', t)
     t = re.sub(r'\n(delta|alpha|integrator|cfl) = [^\n]*', '', t)
     t = t.replace('viscosity = "artificial"', 'viscosity = "laminar"')

@@ -475,14 +475,21 @@ void Isph<D>::solve_pressure(const CellList<D>& cells, ParticleSet<D>& ps, doubl
     surface += ps.is_fluid(i) && surf[i];
     unknowns += rows[i].size() > 1;
   }
-  SpMat A(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  SpMat A;
   {
-    Eigen::VectorXi per_row(static_cast<Eigen::Index>(n));
-    for (std::size_t i = 0; i < n; ++i) per_row[static_cast<Eigen::Index>(i)] = static_cast<int>(rows[i].size());
-    A.reserve(per_row);
+    // The rows are assembled with their columns sorted: the compressed row storage is filled
+    // directly (element-wise insertion was a tenth of a step with the Jacobi preconditioner).
+    std::vector<int> outer(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) outer[i + 1] = outer[i] + static_cast<int>(rows[i].size());
+    std::vector<int> inner(static_cast<std::size_t>(outer[n]));
+    std::vector<double> values(inner.size());
     for (std::size_t i = 0; i < n; ++i)
-      for (const auto& e : rows[i]) A.insert(static_cast<Eigen::Index>(i), e.col) = e.value;
-    A.makeCompressed();
+      for (std::size_t k = 0; k < rows[i].size(); ++k) {
+        inner[static_cast<std::size_t>(outer[i]) + k] = rows[i][k].col;
+        values[static_cast<std::size_t>(outer[i]) + k] = rows[i][k].value;
+      }
+    A = Eigen::Map<const SpMat>(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n), outer[n], outer.data(),
+                                inner.data(), values.data());
   }
   std::vector<Attempt> attempts;
   {

@@ -117,6 +117,9 @@ std::vector<Override> dam_break_overrides(const Formulation& fm) {
     ov.push_back({"isph.laplacian", std::string("morris")});
     ov.push_back({"walls.guard", std::string("lennard_jones")});
     ov.push_back({"isph.surface_condition", std::string("missing_volume")});
+    // Jacobi: with these keys the incomplete LU's factorisation costs 4.4 times Jacobi's whole
+    // step at H/dp = 60 (docs/performance.md); a failed solve is retried with the incomplete LU.
+    ov.push_back({"isph.preconditioner", std::string("jacobi")});
   }
   return ov;
 }
