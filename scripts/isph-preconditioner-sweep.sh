@@ -10,6 +10,7 @@
 #             Laplacian, the guard, isph.surface_condition = "missing_volume") at H/dp = 30, to
 #             t = 0.3 s;
 #   dam-mv60: the same at H/dp = 60, to t = 0.1 s.
+# Each setting at isph.tolerance = 1e-6 (the default), and Jacobi at 1e-8 as well.
 # Prints, per setting, the wall time, the steps, and the mean and largest BiCGSTAB iterations of
 # the pressure solve (probes/solver.csv). cavity and dam: about 6 min on 2 threads; dam-mv and
 # dam-mv60: about 5 min.
@@ -33,14 +34,16 @@ for case in "${cases[@]}"; do
   esac
   echo "== $case (to t = $end s, $threads threads)"
   printf "%-22s %8s %6s %10s %9s\n" "preconditioner" "wall (s)" "steps" "iter mean" "iter max"
-  for setting in 1e-4,10 1e-3,5 1e-3,2 1e-2,2 1e-2,1 jacobi; do
-    name="$case-${setting/,/_}"
-    scripts/isph_case.py "$kind" "$out/$name.toml" "${opts[@]}" --preconditioner "$setting"
+  for setting in 1e-4,10 1e-3,5 1e-3,2 1e-2,2 1e-2,1 jacobi jacobi:1e-8; do
+    name="$case-${setting/[,:]/_}"
+    tol=()
+    if [ "${setting#*:}" != "$setting" ]; then tol=(--tolerance "${setting#*:}"); fi
+    scripts/isph_case.py "$kind" "$out/$name.toml" "${opts[@]}" --preconditioner "${setting%%:*}" "${tol[@]}"
     s=$(date +%s.%N)
     "$bin" run "$out/$name.toml" -o "$out/$name" --threads "$threads" --end-time "$end" -q > "$out/$name.log" 2>&1 \
       || { echo "$setting: failed: $(grep -m1 error "$out/$name.log" | cut -c1-120)"; continue; }
     e=$(date +%s.%N)
-    label=$([ "$setting" = jacobi ] && echo "jacobi" || echo "ilut ${setting/,/ / }")
+    label=$(case $setting in jacobi) echo jacobi ;; jacobi:*) echo "jacobi, tol ${setting#*:}" ;; *) echo "ilut ${setting/,/ / }" ;; esac)
     awk -F, -v l="$label" -v w="$(echo "$e - $s" | bc)" 'NR > 1 { s += $4; n++; if ($4 > m) m = $4 }
       END { printf "%-22s %8.1f %6d %10.1f %9d\n", l, w, n, s / n, m }' "$out/$name/probes/solver.csv"
   done

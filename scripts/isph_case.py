@@ -7,7 +7,7 @@ that measure ISPH outside `seiche validate` (isph-dam-break.sh, isph-preconditio
                                          h = 1.5 dp, the lid 3 dp thick over the side walls
   scripts/isph_case.py dam OUT.toml      the Lobovsky dam break at H/dp = 30 (--resolution N: H/dp = N)
 options: --guard (walls.guard = "lennard_jones"), --laplacian NAME, --surface NAME (isph.surface_condition),
-         --preconditioner jacobi|DROP,FILL,
+         --preconditioner jacobi|DROP,FILL, --tolerance TOL (isph.tolerance),
          --frame-interval SECONDS, --shifting A (shifting.coefficient; default the product's, 2),
          --criterion NAME (free_surface.criterion), --cfl C (time.cfl; default the product's ISPH CFL, 0.05),
          --interior F (free_surface.interior_fraction: only with scripts/patches/free-surface-interior-fraction.patch),
@@ -29,6 +29,7 @@ ap.add_argument('--cfl')
 ap.add_argument('--interior')
 ap.add_argument('--criterion')
 ap.add_argument('--seed')
+ap.add_argument('--tolerance', help='isph.tolerance')
 ap.add_argument('--resolution', type=int, help='dam: H/dp (default 30)')
 a = ap.parse_args()
 
@@ -59,6 +60,8 @@ if a.preconditioner == 'jacobi':
 elif a.preconditioner:
     drop, fill = a.preconditioner.split(',')
     isph += [f'ilut_drop_tolerance = {drop}', f'ilut_fill_factor = {fill}']
+if a.tolerance:
+    isph.append(f'tolerance = {a.tolerance}')
 if isph:
     t += '\n[isph]\n' + '\n'.join(isph) + '\n'
 t += '\n[shifting]\nmodel = "lind"\n' + (f'coefficient = {a.shifting}\n' if a.shifting else '')

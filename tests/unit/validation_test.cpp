@@ -284,6 +284,7 @@ TEST(ValidationCaseSetup, DamBreakKeysPerFormulation) {
       EXPECT_EQ(c.ppe_surface, PpeSurface::MissingVolume);
       EXPECT_GT(c.guard_strength, 0);
       EXPECT_EQ(c.pressure_solver.preconditioner, PreconditionerKind::Jacobi);
+      EXPECT_DOUBLE_EQ(c.pressure_solver.tolerance, 1e-8);
       EXPECT_TRUE(c.pressure_solver.retry) << "a failed Jacobi solve is retried with the incomplete LU";
     } else {
       EXPECT_NE(c.scheme, SchemeKind::Isph) << fm.key;

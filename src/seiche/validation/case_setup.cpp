@@ -117,9 +117,14 @@ std::vector<Override> dam_break_overrides(const Formulation& fm) {
     ov.push_back({"isph.laplacian", std::string("morris")});
     ov.push_back({"walls.guard", std::string("lennard_jones")});
     ov.push_back({"isph.surface_condition", std::string("missing_volume")});
-    // Jacobi: with these keys the incomplete LU's factorisation costs 4.4 times Jacobi's whole
-    // step at H/dp = 60 (docs/performance.md); a failed solve is retried with the incomplete LU.
+    // Jacobi: with these keys the incomplete LU's factorisation costs several times Jacobi's
+    // whole step at H/dp = 60 (docs/performance.md); a failed solve is retried with the
+    // incomplete LU. At the default tolerance (1e-6) Jacobi's solves are less exact than the
+    // incomplete LU's (which reaches it in two iterations, far below it), and over four runs
+    // each at H/dp = 30 the dam break stopped sooner (0.73-1.25 s against 0.61-1.31 s); at 1e-8
+    // it stopped at 1.17-1.28 s.
     ov.push_back({"isph.preconditioner", std::string("jacobi")});
+    ov.push_back({"isph.tolerance", 1e-8});
   }
   return ov;
 }

@@ -64,7 +64,9 @@ std::vector<Override> still_tank_2d_overrides(const Formulation& fm);
 // "missing_volume"). Over four runs each at H/dp = 30 (scripts/isph-dam-break-seeds.sh) the
 // consistent Laplacian stops at 0.22-0.24 s, at the surge's tip before any impact, the Morris
 // Laplacian with the guard at 0.53-1.03 s, and with the missing volume as well at 0.61-1.31 s,
-// three of the four past 1.18 s (docs/formulations.md).
+// three of the four past 1.18 s (docs/formulations.md). The pressure solve takes the Jacobi
+// preconditioner at tolerance 1e-8 (isph.preconditioner = "jacobi", isph.tolerance = 1e-8):
+// cheaper than the incomplete LU with these keys, as far over four runs (case_setup.cpp).
 std::vector<Override> dam_break_overrides(const Formulation& fm);
 
 // The case, read and validated like any case file, with the overrides applied.
