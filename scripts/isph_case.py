@@ -8,6 +8,7 @@ that measure ISPH outside `seiche validate` (isph-dam-break.sh, isph-preconditio
   scripts/isph_case.py dam OUT.toml      the Lobovsky dam break at H/dp = 30 (--resolution N: H/dp = N)
 options: --guard (walls.guard = "lennard_jones"), --laplacian NAME, --surface NAME (isph.surface_condition),
          --preconditioner jacobi|DROP,FILL, --tolerance TOL (isph.tolerance),
+         --gradient-min-eigenvalue E (isph.gradient_min_eigenvalue),
          --frame-interval SECONDS, --shifting A (shifting.coefficient; default the product's, 2),
          --criterion NAME (free_surface.criterion), --cfl C (time.cfl; default the product's ISPH CFL, 0.05),
          --interior F (free_surface.interior_fraction: only with scripts/patches/free-surface-interior-fraction.patch),
@@ -30,6 +31,7 @@ ap.add_argument('--interior')
 ap.add_argument('--criterion')
 ap.add_argument('--seed')
 ap.add_argument('--tolerance', help='isph.tolerance')
+ap.add_argument('--gradient-min-eigenvalue', help='isph.gradient_min_eigenvalue')
 ap.add_argument('--resolution', type=int, help='dam: H/dp (default 30)')
 a = ap.parse_args()
 
@@ -60,6 +62,8 @@ if a.preconditioner == 'jacobi':
 elif a.preconditioner:
     drop, fill = a.preconditioner.split(',')
     isph += [f'ilut_drop_tolerance = {drop}', f'ilut_fill_factor = {fill}']
+if a.gradient_min_eigenvalue:
+    isph.append(f'gradient_min_eigenvalue = {a.gradient_min_eigenvalue}')
 if a.tolerance:
     isph.append(f'tolerance = {a.tolerance}')
 if isph:

@@ -269,3 +269,16 @@ TEST(FormulationParse, WallGuardReadsItsStrengthAndAppliesToPressureWalls) {
   expect_refused(with("", "[walls]\nmodel = \"repulsive\"\nguard = \"lennard_jones\"\n"), "walls.guard");
   expect_refused(with("", "[walls]\nguard = \"lj\"\n"), "walls.guard");
 }
+
+TEST(FormulationParse, IsphGradientMinEigenvalue) {
+  EXPECT_EQ(read_case_text(with("scheme = \"isph\""), "ok.toml").isph_gradient_min_eigenvalue, 0.0);  // off
+  const CaseSpec c = read_case_text(with("scheme = \"isph\"", "[isph]\ngradient_min_eigenvalue = 0.25\n"), "ok.toml");
+  EXPECT_DOUBLE_EQ(c.isph_gradient_min_eigenvalue, 0.25);
+  EXPECT_FLOAT_EQ(c.isph_settings<2>().correction_min_eigenvalue, 0.25f) << "the scheme is given it";
+  expect_refused(with("scheme = \"isph\"", "[isph]\ngradient_min_eigenvalue = 1.0\n"), "isph.gradient_min_eigenvalue",
+                 "at most 0.99");  // inside the water the eigenvalue is 1: nothing would be renormalised
+  expect_refused(with("scheme = \"isph\"", "[isph]\ngradient_min_eigenvalue = -0.1\n"), "isph.gradient_min_eigenvalue",
+                 "at least 0");
+  expect_refused(with("", "[isph]\ngradient_min_eigenvalue = 0.25\n"), "isph.gradient_min_eigenvalue",
+                 "applies to sph.scheme = \"isph\" only");
+}

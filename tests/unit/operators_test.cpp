@@ -155,3 +155,51 @@ void skew_adjoint_check() {
 
 TEST(Operators, GradientAndDivergenceSkewAdjoint2D) { skew_adjoint_check<2>(); }
 TEST(Operators, GradientAndDivergenceSkewAdjoint3D) { skew_adjoint_check<3>(); }
+
+namespace {
+
+// The renormalisation matrix of a particle at the origin whose neighbours are the nodes of a
+// 2-D lattice (spacing dp, h = 1.5 dp, Wendland C2) for which keep(i, j) holds.
+template <class Keep>
+Mat<2> lattice_matrix(Keep keep) {
+  const double dp = 0.1, h = 1.5 * dp, support = kernel_support_factor(KernelKind::WendlandC2) * h;
+  const WendlandC2<2> kern(static_cast<real>(h));
+  Mat<2> M = Mat<2>::zero();
+  for (int i = -4; i <= 4; ++i)
+    for (int j = -4; j <= 4; ++j) {
+      const Vec<2> dx{static_cast<real>(-i * dp), static_cast<real>(-j * dp)};  // x_a - x_b
+      const double r = std::sqrt(double(norm2(dx)));
+      if ((i == 0 && j == 0) || r >= support || !keep(i, j)) continue;
+      correction_matrix_add<2>(M, dx, dx * kern.F(static_cast<real>(r)), static_cast<real>(dp * dp));
+    }
+  return M;
+}
+
+bool same(const Mat<2>& A, const Mat<2>& B) {
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j)
+      if (A.m[i][j] != B.m[i][j]) return false;
+  return true;
+}
+
+}  // namespace
+
+TEST(Operators, RenormalisationOnlyWhereTheSupportIsFilled) {
+  const Mat<2> full = lattice_matrix([](int, int) { return true; });
+  const Mat<2> top = lattice_matrix([](int, int j) { return j <= 0; });  // a straight surface's top layer
+  const Mat<2> jet = lattice_matrix([](int i, int j) { return j == 0 || (i == 0 && j == -1); });  // a jet one particle thick, one particle under it
+  EXPECT_NEAR(smallest_eigenvalue<2>(full), 1.0, 0.02);
+  EXPECT_GT(smallest_eigenvalue<2>(top), 0.4);
+  EXPECT_LT(smallest_eigenvalue<2>(top), 0.65);
+  EXPECT_LT(smallest_eigenvalue<2>(jet), 0.2);  // 0.163
+  // Where the eigenvalue is at least the threshold, the matrix is renormalised as before ...
+  for (const Mat<2>* M : {&full, &top}) {
+    EXPECT_TRUE(same(correction_matrix_inverse_where_filled<2>(*M, real(0.25)), correction_matrix_inverse<2>(*M)));
+  }
+  // ... the jet keeps its gradient as it stands, where M^-1 would multiply it across the jet.
+  EXPECT_TRUE(same(correction_matrix_inverse_where_filled<2>(jet, real(0.25)), Mat<2>::identity()));
+  const Mat<2> Ljet = correction_matrix_inverse<2>(jet);
+  EXPECT_GT(std::fabs(Ljet.m[1][1]), 5.0) << "the renormalisation across a jet (6.1 here): what the threshold avoids";
+  // A threshold of 0 renormalises everywhere.
+  EXPECT_TRUE(same(correction_matrix_inverse_where_filled<2>(jet, real(0)), Ljet));
+}

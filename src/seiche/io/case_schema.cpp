@@ -140,6 +140,14 @@ std::vector<KeySpec> make_schema() {
                           "flagged particles: a particle flagged inside the water takes about its neighbours' pressure instead "
                           "of being a p = 0 pocket; docs/formulations.md)."),
                       {"dirichlet", "missing_volume"}));
+  s.push_back(key("isph.gradient_min_eigenvalue", VT::Real, "0", "-",
+                  "The correction step's pressure gradient is renormalised (Bonet & Lok 1999) only where the smallest "
+                  "eigenvalue of the renormalisation matrix is at least this, and taken as it stands elsewhere: 1 inside "
+                  "the water, about 0.5 on a straight surface's top layer, less on a thin jet, a splash or a particle "
+                  "that left the water, where the renormalisation multiplies the gradient by its inverse. 0: "
+                  "renormalised everywhere (docs/formulations.md measures 0.1, 0.25 and 0.5 on the dam break)."));
+  s.back().at_least = 0.0;
+  s.back().at_most = 0.99;
   s.push_back(key("isph.tolerance", VT::Real, "1e-6", "-",
                   "Relative residual |A p - b| / |b| at which the pressure solve stops."));
   s.back().greater_than = 0.0;

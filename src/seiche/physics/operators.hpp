@@ -7,6 +7,7 @@
 // A corrected gradient L_a <grad f>_a is exact for linear fields on any particle distribution.
 
 #include "seiche/core/vec.hpp"
+#include "seiche/physics/free_surface.hpp"
 
 namespace seiche {
 
@@ -38,6 +39,17 @@ SEICHE_HD inline Mat<D> correction_matrix_inverse(const Mat<D>& M) {
   Mat<D> L;
   invert(M, L, real(1e-3));
   return L;
+}
+
+// The same where the support is full enough: M^-1 where the smallest eigenvalue of M's symmetric
+// part is at least min_eigenvalue, else the identity (the gradient as it stands). On a lattice
+// the eigenvalue is 1 inside and about 0.5 on the top layer; a thin jet, a splash or a particle
+// that has come off the water has less, and there M^-1 multiplies the gradient across the thin
+// direction by the inverse of that eigenvalue. min_eigenvalue <= 0: correction_matrix_inverse.
+template <int D>
+SEICHE_HD inline Mat<D> correction_matrix_inverse_where_filled(const Mat<D>& M, real min_eigenvalue) {
+  if (min_eigenvalue > 0 && !(smallest_eigenvalue<D>(M) >= min_eigenvalue)) return Mat<D>::identity();
+  return correction_matrix_inverse<D>(M);
 }
 
 }  // namespace seiche

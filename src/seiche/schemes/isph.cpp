@@ -598,7 +598,8 @@ double Isph<D>::step(IntegratorState& st, const CellList<D>& cells, ParticleSet<
         g += gradient_difference_term<D>(V, ps.p[b] - p_a, gW);
         correction_matrix_add<D>(M, dx, gW, V);
       });
-      ps.acc[a] = correction_matrix_inverse<D>(M) * g * (real(-1) / ps.rho[a]);  // -grad p / rho
+      ps.acc[a] = correction_matrix_inverse_where_filled<D>(M, s_.correction_min_eigenvalue) * g *
+                  (real(-1) / ps.rho[a]);  // -grad p / rho
     });
   });
   {

@@ -76,6 +76,10 @@ struct IsphSettings {
   PressureSolverSettings solver;
   PpeLaplacian laplacian = PpeLaplacian::Consistent;
   PpeSurface surface = PpeSurface::Dirichlet;  // physics/ppe.hpp
+  // The correction's pressure gradient is renormalised where the smallest eigenvalue of the
+  // renormalisation matrix is at least this, and left as it stands elsewhere (physics/
+  // operators.hpp, correction_matrix_inverse_where_filled); 0: everywhere (isph.gradient_min_eigenvalue).
+  real correction_min_eigenvalue = 0;
   FreeSurfaceSettings free_surface;
 
   real support() const { return kernel_support_factor(kernel) * h; }
