@@ -13,6 +13,7 @@ options: --guard (walls.guard = "lennard_jones"), --laplacian NAME, --surface NA
          --frame-interval SECONDS, --shifting A (shifting.coefficient; default the product's, 2),
          --criterion NAME (free_surface.criterion), --cfl C (time.cfl; default the product's ISPH CFL, 0.05),
          --interior F (free_surface.interior_fraction: only with scripts/patches/free-surface-interior-fraction.patch),
+         --nu NU (fluid.kinematic_viscosity), --alpha A (fluid.viscosity = "artificial", fluid.alpha = A),
          --seed S (the water's initial positions moved by at most 1e-6 dp, geometry[].jitter, with seed S)
 Run from the repository root."""
 import argparse
@@ -34,6 +35,8 @@ ap.add_argument('--seed')
 ap.add_argument('--tolerance', help='isph.tolerance')
 ap.add_argument('--gradient-min-eigenvalue', help='isph.gradient_min_eigenvalue')
 ap.add_argument('--position-update', choices=['average', 'corrected'], help='isph.position_update')
+ap.add_argument('--nu', help='fluid.kinematic_viscosity (default the product\'s, 1e-6)')
+ap.add_argument('--alpha', help='fluid.viscosity = "artificial" with fluid.alpha = ALPHA')
 ap.add_argument('--resolution', type=int, help='dam: H/dp (default 30)')
 a = ap.parse_args()
 
@@ -50,6 +53,12 @@ else:
     t = re.sub(r'density_diffusion = "[a-z_]+"', 'density_diffusion = "none"', t)
     t = re.sub(r'\n(delta|alpha|integrator|cfl) = [^\n]*', '', t)
     t = t.replace('viscosity = "artificial"', 'viscosity = "laminar"')
+if a.alpha:
+    t = t.replace('viscosity = "laminar"', f'viscosity = "artificial"\nalpha = {a.alpha}', 1)
+    assert 'alpha =' in t
+if a.nu:
+    t = t.replace('viscosity = "laminar"', f'viscosity = "laminar"\nkinematic_viscosity = {a.nu}', 1)
+    assert 'kinematic_viscosity' in t
 if a.frame_interval:
     t = re.sub(r'frame_interval = [0-9.e-]+', f'frame_interval = {a.frame_interval}', t)
 if a.guard:

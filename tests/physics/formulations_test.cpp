@@ -28,7 +28,7 @@ namespace {
 
 using Edits = std::vector<std::pair<std::string, std::string>>;
 
-// The tank as ISPH: no artificial viscosity (ISPH refuses it), no density diffusion.
+// The tank as ISPH: laminar viscosity (ISPH's default), no density diffusion.
 Edits isph_edits(const std::string& dp, const std::string& end_time) {
   return {{"end_time = 2.0", "end_time = " + end_time},
           {"viscosity = \"artificial\"", "viscosity = \"laminar\""},
@@ -491,4 +491,58 @@ TEST(Formulations, IsphPeriodicBoxHasOneReferencePressure) {
   // 4.2 times, second order); asserted: within 8 % at dp = 0.025 and an order above 1.3.
   EXPECT_NEAR(fine.amplitude, 1.0, 0.08);
   EXPECT_GT(std::fabs(coarse.amplitude - 1), 2.5 * std::fabs(fine.amplitude - 1));
+}
+
+namespace {
+
+// The periodic Taylor-Green box as ISPH with the given [fluid] viscosity lines, run to t = 0.2 s:
+// the kinetic energy at the end over the energy at the start.
+double isph_box_energy_ratio(const std::string& viscosity) {
+  CaseSpec c = read_case_text(
+      periodic_box_case("density = 1.0\nsound_speed = 10.0\n" + viscosity,
+                        "scheme = \"isph\"\ndp = 0.05\nkernel = \"wendland_c4\"\nh_over_dp = 2.0", 0.2),
+      "isph_viscosity.toml");
+  RunOptions opt;
+  opt.log = nullptr;
+  opt.write_outputs = false;
+  Simulation<2> sim(c, opt);
+  auto& ps = sim.particles();
+  const double k = 2 * std::numbers::pi;
+  auto energy = [&] {
+    double e = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) e += 0.5 * ps.mass[i] * norm2(ps.vel[i]);
+    return e;
+  };
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const double x = ps.pos[i][0], y = ps.pos[i][1];
+    ps.vel[i] = Vec<2>{{real(std::sin(k * x) * std::cos(k * y)), real(-std::cos(k * x) * std::sin(k * y))}};
+  }
+  sim.initial_state_changed();
+  const double e0 = energy();
+  while (sim.state().time < 0.2 - 1e-9) sim.step();
+  return energy() / e0;
+}
+
+}  // namespace
+
+// ISPH's artificial viscosity (fluid.viscosity = "artificial"): WCSPH's Monaghan pair term in the
+// predictor, with c0 as its speed scale. On the Taylor-Green box it dissipates, and by about its
+// laminar equivalent nu = alpha c0 h / 8 (Monaghan 2005): here alpha = 0.08, c0 = 10 m/s and
+// h = 0.1 m give nu = 0.01 m^2/s, the laminar run beside it. The energy decay rate each viscosity
+// adds to the inviscid run's (its own numerical decay) is compared. Measured: laminar 1.508 1/s
+// (analytical 1.579), artificial 0.905 1/s, 0.60 of it: Monaghan's term acts on approaching pairs
+// only. Asserted: 0.4 to 1 of the laminar rate.
+TEST(Formulations, IsphArtificialViscosityDampsAsItsLaminarEquivalent) {
+  const double none = isph_box_energy_ratio("viscosity = \"none\"");
+  const double lam = isph_box_energy_ratio("viscosity = \"laminar\"\nkinematic_viscosity = 0.01");
+  const double art = isph_box_energy_ratio("viscosity = \"artificial\"\nalpha = 0.08");
+  const double rate_lam = std::log(none / lam) / 0.2, rate_art = std::log(none / art) / 0.2;
+  std::printf("ISPH Taylor-Green box, dp = 0.05, t = 0.2 s: kinetic energy ratio none %.5f, laminar %.5f, artificial %.5f; "
+              "added decay rates laminar %.4f 1/s (analytical 4 nu k^2 = %.4f), artificial %.4f 1/s\n",
+              none, lam, art, rate_lam, 4 * 0.01 * 4 * std::numbers::pi * std::numbers::pi, rate_art);
+  EXPECT_LT(none, 1.0 + 1e-9);  // no viscosity creates energy
+  EXPECT_GT(rate_lam, 0.5 * 4 * 0.01 * 4 * std::numbers::pi * std::numbers::pi);
+  EXPECT_GT(rate_art, 0.0);
+  EXPECT_GT(rate_art, 0.4 * rate_lam);
+  EXPECT_LT(rate_art, 1.0 * rate_lam);
 }

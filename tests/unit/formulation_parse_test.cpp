@@ -114,12 +114,14 @@ TEST(FormulationParse, DefaultsOfEachScheme) {
   EXPECT_TRUE(s.shifting_settings().correct_density);  // WCSPH integrates density
 }
 
-TEST(FormulationParse, IsphRefusesArtificialViscosity) {
-  const Failure f = error_of(with_fluid("viscosity = \"artificial\"", with("scheme = \"isph\"")));
-  EXPECT_EQ(f.key, "fluid.viscosity");
-  EXPECT_TRUE(contains(f.message, "sph.scheme = \"isph\" takes \"laminar\" or \"none\"")) << f.message;
-  EXPECT_TRUE(contains(f.message, "formulation.toml")) << f.message;
-  EXPECT_GT(f.line, 0);
+TEST(FormulationParse, IsphTakesArtificialViscosityWithC0AsItsSpeedScale) {
+  const CaseSpec c = read_case_text(with_fluid("viscosity = \"artificial\"\nalpha = 0.02", with("scheme = \"isph\"")), "a.toml");
+  const IsphSettings<2> s = c.isph_settings<2>();
+  EXPECT_EQ(s.viscosity, ViscosityKind::Artificial);
+  EXPECT_FLOAT_EQ(s.alpha, 0.02f);
+  EXPECT_FLOAT_EQ(s.c0, 20.0f) << "10 x fluid.max_speed";
+  const CaseSpec d = read_case_text(with("scheme = \"isph\""), "d.toml");
+  EXPECT_EQ(d.isph_settings<2>().viscosity, ViscosityKind::Laminar) << "ISPH's default stays laminar";
 }
 
 TEST(FormulationParse, RiemannAndIsphRefuseDensityDiffusion) {

@@ -288,7 +288,9 @@ TEST(ValidationCaseSetup, DamBreakKeysPerFormulation) {
       EXPECT_TRUE(c.pressure_solver.retry) << "a failed Jacobi solve is retried with the incomplete LU";
       EXPECT_DOUBLE_EQ(c.isph_gradient_min_eigenvalue, 0.25);
       EXPECT_EQ(c.isph_position_update, IsphPositionUpdate::Corrected);
-      EXPECT_DOUBLE_EQ(c.cfl, 0.1) << "twice ISPH's default step";
+      EXPECT_DOUBLE_EQ(c.cfl, 0.15) << "three times ISPH's default step";
+      EXPECT_EQ(c.viscosity, ViscosityKind::Artificial) << "the case file's artificial viscosity is kept";
+      EXPECT_DOUBLE_EQ(c.alpha, 0.02) << "with the case file's alpha";
     } else {
       EXPECT_NE(c.scheme, SchemeKind::Isph) << fm.key;
       EXPECT_EQ(c.guard_strength, 0) << fm.key << ": the case file has no guard";
@@ -300,6 +302,8 @@ TEST(ValidationCaseSetup, DamBreakKeysPerFormulation) {
   EXPECT_EQ(load_case(file, isph.overrides).ppe_laplacian, PpeLaplacian::Consistent)
       << "the formulation's own keys keep the product's default Laplacian; only the dam break changes it";
   EXPECT_EQ(load_case(file, isph.overrides).ppe_surface, PpeSurface::Dirichlet);
+  EXPECT_EQ(load_case(file, isph.overrides).viscosity, ViscosityKind::Laminar)
+      << "elsewhere ISPH takes the laminar viscosity of the case's kinematic_viscosity";
 }
 
 // The Lobovsky module reruns a level where a formulation stopped with geometry[1] jittered: that

@@ -639,9 +639,6 @@ CaseSpec read_root(const toml::table& root, const std::string& file, std::string
   const bool isph = c.scheme == SchemeKind::Isph, riemann = c.scheme == SchemeKind::Riemann;
   c.viscosity = pick<ViscosityKind>(r, "fluid.viscosity", isph ? "laminar" : riemann ? "none" : "artificial",
                                     {{"artificial", ViscosityKind::Artificial}, {"laminar", ViscosityKind::Laminar}, {"none", ViscosityKind::None}});
-  if (isph && c.viscosity == ViscosityKind::Artificial)
-    r.fail("fluid.viscosity", "sph.scheme = \"isph\" takes \"laminar\" or \"none\": the artificial viscosity scales with the sound "
-                              "speed, which incompressible SPH does not have");
   c.alpha = r.real_or("fluid.alpha", 0.01);
   c.nu = r.real_or("fluid.kinematic_viscosity", 1e-6);
   c.viscosity_lattice_correction = r.string_or("fluid.viscosity_correction", "none") == "lattice";

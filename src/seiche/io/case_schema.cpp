@@ -66,7 +66,9 @@ std::vector<KeySpec> make_schema() {
                   "Background pressure p_b added by the state equation: p = B[(rho/rho0)^gamma - 1] + p_b."));
   s.push_back(choices(key("fluid.viscosity", VT::String, "`artificial` (wcsph), `none` (riemann), `laminar` (isph)", "",
                           "Viscosity model: `artificial` (Monaghan 1992), `laminar` (Morris et al. 1997, seed eq. 10) or `none`. "
-                          "Riemann SPH needs none (its solver dissipates) but takes either on top; ISPH takes `laminar` or `none`."),
+                          "Riemann SPH needs none (its solver dissipates) but takes either on top. ISPH takes any: its `artificial` is "
+                          "WCSPH's pair term in the predictor, with c0 as the speed scale of the dissipation only (laminar "
+                          "equivalent alpha c0 h / (2 (D + 2)), which vanishes with h)."),
                       {"artificial", "laminar", "none"}));
   s.push_back(nonnegative(key("fluid.alpha", VT::Real, "0.01", "-",
                               "Coefficient alpha of the artificial viscosity.")));

@@ -154,6 +154,7 @@ IsphSettings<D> CaseSpec::isph_settings() const {
   for (int d = 0; d < D; ++d) s.gravity[d] = static_cast<real>(gravity[d]);
   s.viscosity = viscosity;
   s.nu = static_cast<real>(nu);
+  s.alpha = static_cast<real>(alpha);
   s.viscosity_lattice_correction = viscosity_lattice_correction;
   s.no_slip = no_slip;
   s.ghost_velocity = ghost_velocity;

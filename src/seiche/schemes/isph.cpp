@@ -25,6 +25,7 @@
 #include "seiche/physics/operators.hpp"
 #include "seiche/physics/ppe.hpp"
 #include "seiche/physics/pressure_gradient.hpp"
+#include "seiche/physics/viscosity_artificial.hpp"
 #include "seiche/physics/viscosity_laminar.hpp"
 
 namespace seiche {
@@ -294,7 +295,7 @@ void Isph<D>::prepare(ParticleSet<D>& ps) const {
     ps.rho[i] = s_.rho0;
     if (ps.is_fluid(i)) ps.mass[i] = s_.rho0 * vol;
   }
-  ps.enable(ps.vel_wall, s_.viscosity == ViscosityKind::Laminar && s_.no_slip);
+  ps.enable(ps.vel_wall, s_.viscosity != ViscosityKind::None && s_.no_slip);
   ps.enable(ps.free_surface, true);
   ps.enable(ps.pos_old, true);
   ps.enable(ps.vel_old, true);
@@ -348,6 +349,8 @@ double Isph<D>::time_step(const ParticleSet<D>& ps, const TimeStepLimits& lim, d
   const double amax = std::fmax(double(lim.max_accel), double(norm(s_.gravity)));
   if (amax > 0) dt = std::fmin(dt, cfl * std::sqrt(h / amax));
   if (s_.viscosity == ViscosityKind::Laminar && s_.nu > 0) dt = std::fmin(dt, 0.125 * h * h / s_.nu);  // viscosity
+  if (s_.viscosity == ViscosityKind::Artificial && s_.alpha > 0 && s_.c0 > 0)  // its laminar equivalent
+    dt = std::fmin(dt, 0.125 * h * h / (double(s_.alpha) * s_.c0 * h / (2.0 * (D + 2))));
   if (!std::isfinite(dt) && s_.c0 > 0) dt = cfl * h / s_.c0;  // nothing moves and no force acts
   return dt;
 }
@@ -532,9 +535,11 @@ double Isph<D>::step(IntegratorState& st, const CellList<D>& cells, ParticleSet<
   const std::size_t n = ps.size();
   const real support2 = s_.support() * s_.support(), eta2 = s_.eta2();
   const bool laminar = s_.viscosity == ViscosityKind::Laminar && s_.nu > 0;
+  const bool artificial = s_.viscosity == ViscosityKind::Artificial && s_.alpha > 0 && s_.c0 > 0;
+  const bool viscous = laminar || artificial;
   with_kernel<D>(s_.kernel, s_.h, [&](const auto& kern) {
     // (22b) the viscous part of the predictor at r^n, with the ghost velocity of no-slip walls.
-    if (!laminar) return;
+    if (!viscous) return;
     ScopedTimer timer(slot(&StageTimes::pairs));
     const Vec<D>* pos = ps.pos.data();
     if (s_.no_slip) {
@@ -546,12 +551,17 @@ double Isph<D>::step(IntegratorState& st, const CellList<D>& cells, ParticleSet<
     for_each_particle(cells, [&](std::uint32_t a, const NeighborRange<D>* R, int nr) {
       if (!ps.is_fluid(a)) return;
       Vec<D> acc = Vec<D>::zero();
-      for_each_neighbor<D>(pos[a], R, nr, pos, support2, [&](std::uint32_t b, const Vec<D>&, real r2) {
+      for_each_neighbor<D>(pos[a], R, nr, pos, support2, [&](std::uint32_t b, const Vec<D>& dx, real r2) {
+        if (b == a) return;
         const bool fl = ps.is_fluid(b);
         if (!fl && !s_.no_slip) return;  // free-slip walls exert no viscous force
         const Vec<D> ub = fl ? ps.vel[b] : ps.vel_wall[b];
         const real F = kern.F(std::sqrt(r2));
-        acc += (ps.vel[a] - ub) * laminar_viscosity_factor(ps.mass[b], s_.nu * s_.laminar_scale, ps.rho[a], ps.rho[b], r2 * F, r2, eta2);
+        if (laminar)
+          acc += (ps.vel[a] - ub) * laminar_viscosity_factor(ps.mass[b], s_.nu * s_.laminar_scale, ps.rho[a], ps.rho[b], r2 * F, r2, eta2);
+        else
+          acc += dx * (F * artificial_viscosity_factor(ps.mass[b], s_.alpha, s_.h, s_.c0, ps.rho[a], ps.rho[b],
+                                                       dot(ps.vel[a] - ub, dx), r2, eta2));
       });
       ps.acc[a] = acc;
     });
@@ -570,7 +580,7 @@ double Isph<D>::step(IntegratorState& st, const CellList<D>& cells, ParticleSet<
       if (!ps.is_fluid(i)) continue;
       ps.pos_old[i] = ps.pos[i];
       ps.vel_old[i] = ps.vel[i];
-      const Vec<D> visc = laminar ? ps.acc[i] : Vec<D>::zero();
+      const Vec<D> visc = viscous ? ps.acc[i] : Vec<D>::zero();
       const Vec<D> body = guard ? s_.gravity + guard_[i] : s_.gravity;
       ps.vel[i] += (visc + body) * rdt;  // (22b)
       ps.pos[i] += ps.vel_old[i] * rdt;        // (22a)

@@ -14,7 +14,8 @@
 // u_w + dt (g - a_w), so that the hydrostatic state solves the system. The density is rho0.
 // Time step (the ISPH criteria of Violeau & Leroy 2015: advection and viscosity, no sound
 // speed): dt = min(C h / |u|max, 0.125 h^2 / nu, C sqrt(h / |a|max)), C = time.cfl, with
-// the body-force limit of the WCSPH step for a flow that starts from rest.
+// the body-force limit of the WCSPH step for a flow that starts from rest; for the artificial
+// viscosity nu is its laminar equivalent, alpha c0 h / (2 (D + 2)).
 
 #include <cstdint>
 #include <vector>
@@ -71,8 +72,13 @@ struct IsphSettings {
   real rho0 = 1000;
   real c0 = 0;  // only for a flow with no speed and no force at all: the time step is then h/c0
   Vec<D> gravity = Vec<D>::zero();
-  ViscosityKind viscosity = ViscosityKind::Laminar;  // Laminar or None
+  ViscosityKind viscosity = ViscosityKind::Laminar;
   real nu = real(1e-6);
+  // Artificial viscosity (Monaghan 1992, physics/viscosity_artificial.hpp, WCSPH's pair term) in
+  // the predictor (22b), with c0 as its speed scale: the WCSPH case's numerical sound speed, here
+  // only a measure of the dissipation, alpha c0 h / (2 (D + 2)) in the laminar equivalent
+  // (Monaghan 2005), which vanishes with h.
+  real alpha = 0;
   bool viscosity_lattice_correction = false;  // physics/viscosity_laminar.hpp
   real laminar_scale = 1;  // 1/M with the lattice correction (set by the scheme), else 1
   bool no_slip = true;
