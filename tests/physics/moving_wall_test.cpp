@@ -4,7 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <map>
+
+#include <fmt/format.h>
 
 #include "physics_util.hpp"
 #include "seiche/boundaries/motion.hpp"
@@ -138,7 +142,8 @@ max = [1.0, 0.4]
 )";
   CaseSpec c = read_case_text(text, "fall.toml");
   RunOptions opt;
-  opt.log = nullptr;
+  opt.log = std::tmpfile();  // the log says when particles left, and where the first of them was
+  ASSERT_NE(opt.log, nullptr);
   opt.write_outputs = false;
   Simulation<2> sim(c, opt);
   std::size_t fluid0 = 0;
@@ -149,4 +154,21 @@ max = [1.0, 0.4]
   EXPECT_GT(sim.state().removed, 50u);
   EXPECT_EQ(fluid + sim.state().removed, fluid0);
   for (const auto& x : sim.particles().pos) EXPECT_GE(x[1], -0.2);
+
+  std::string log;
+  std::rewind(opt.log);
+  for (int ch; (ch = std::fgetc(opt.log)) != EOF;) log += static_cast<char>(ch);
+  std::fclose(opt.log);
+  const std::string tag = "left the domain and were removed";
+  ASSERT_NE(log.find(tag), std::string::npos) << log.substr(0, 2000);
+  // Each line names the first removed particle's place, outside the domain [-0.1, 1.1] x [-0.2, 0.7]
+  // (the first to leave go over the floor's left end, x < -0.1).
+  const std::size_t at = log.find("the first at x = (", log.find(tag));
+  ASSERT_NE(at, std::string::npos) << log.substr(0, 2000);
+  double x = 0, y = 0;
+  ASSERT_EQ(std::sscanf(log.c_str() + at, "the first at x = (%lf, %lf)", &x, &y), 2) << log.substr(at, 200);
+  EXPECT_TRUE(x < -0.1 || x >= 1.1 || y < -0.2 || y >= 0.7) << "x = (" << x << ", " << y << ")";
+  EXPECT_GT(y, -0.2 - 0.35 * 4.0) << "a place the water can reach in the run";
+  EXPECT_NE(log.find(fmt::format("({} in all)", sim.state().removed)), std::string::npos)
+      << "the last line counts every particle removed";
 }

@@ -245,16 +245,24 @@ void Simulation<D>::remove_escaped() {
   if (out == 0) return;
   std::vector<std::uint8_t> keep(n, 1);
   std::uint64_t removed = 0;
+  std::size_t first = n;  // the first particle removed, whose place the log names
   for (std::size_t i = 0; i < n; ++i) {
     for (int d = 0; d < D; ++d)
       if (!cells_.periodic(d) && !(ps_.pos[i][d] >= lo_[d] && ps_.pos[i][d] < hi_[d])) keep[i] = 0;
-    if (!keep[i]) ++removed;
+    if (!keep[i]) {
+      ++removed;
+      if (first == n) first = i;
+    }
+  }
+  if (opt_.log && !opt_.terminal && first < n) {
+    std::string where;
+    for (int d = 0; d < D; ++d)
+      where += fmt::format("{}{:.4g}", d ? ", " : "", double(ps_.pos[first][d]));
+    fmt::print(opt_.log, "t = {:.6f} s: {} particle(s) left the domain and were removed ({} in all); the first at x = ({}), u = {:.3g} m/s\n",
+               rs_.time, removed, rs_.removed + removed, where, double(norm(ps_.vel[first])));
   }
   ps_.compact(keep);
   rs_.removed += removed;
-  if (opt_.log && !opt_.terminal)
-    fmt::print(opt_.log, "t = {:.6f} s: {} particle(s) left the domain and were removed ({} in all)\n", rs_.time,
-               removed, rs_.removed);
 }
 
 template <int D>
