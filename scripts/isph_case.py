@@ -6,7 +6,7 @@ that measure ISPH outside `seiche validate` (isph-dam-break.sh, isph-preconditio
   scripts/isph_case.py cavity OUT.toml   the Re = 100 cavity at L/dp = 100, Wendland C2 at
                                          h = 1.5 dp, the lid 3 dp thick over the side walls
   scripts/isph_case.py dam OUT.toml      the Lobovsky dam break at H/dp = 30 (--resolution N: H/dp = N)
-options: --guard (walls.guard = "lennard_jones"), --laplacian NAME, --surface NAME (isph.surface_condition),
+options: --guard (walls.guard = "lennard_jones"; --guard-strength D: walls.guard_strength), --laplacian NAME, --surface NAME (isph.surface_condition),
          --preconditioner jacobi|DROP,FILL, --tolerance TOL (isph.tolerance),
          --gradient-min-eigenvalue E (isph.gradient_min_eigenvalue),
          --position-update average|corrected (isph.position_update),
@@ -37,6 +37,7 @@ ap.add_argument('--gradient-min-eigenvalue', help='isph.gradient_min_eigenvalue'
 ap.add_argument('--position-update', choices=['average', 'corrected'], help='isph.position_update')
 ap.add_argument('--nu', help='fluid.kinematic_viscosity (default the product\'s, 1e-6)')
 ap.add_argument('--alpha', help='fluid.viscosity = "artificial" with fluid.alpha = ALPHA')
+ap.add_argument('--guard-strength', help='walls.guard_strength (with --guard)')
 ap.add_argument('--resolution', type=int, help='dam: H/dp (default 30)')
 a = ap.parse_args()
 
@@ -63,6 +64,9 @@ if a.frame_interval:
     t = re.sub(r'frame_interval = [0-9.e-]+', f'frame_interval = {a.frame_interval}', t)
 if a.guard:
     t = t.replace('[walls]\n', '[walls]\nguard = "lennard_jones"\n', 1)
+if a.guard_strength:
+    assert a.guard, '--guard-strength needs --guard'
+    t = t.replace('guard = "lennard_jones"\n', f'guard = "lennard_jones"\nguard_strength = {a.guard_strength}\n', 1)
 isph = []
 if a.laplacian:
     isph.append(f'laplacian = "{a.laplacian}"')

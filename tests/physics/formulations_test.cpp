@@ -417,6 +417,24 @@ TEST(Formulations, IsphSolverFailureKeepsTheLastCheckpoint) {
 
 namespace {
 
+RunOptions silent_run() {
+  RunOptions opt;
+  opt.log = nullptr;
+  opt.write_outputs = false;
+  return opt;
+}
+
+// The Taylor-Green velocity u = (sin kx cos ky, -cos kx sin ky), k = 2 pi, U = 1 m/s, on every particle.
+void set_taylor_green_velocity(Simulation<2>& sim) {
+  auto& ps = sim.particles();
+  const double k = 2 * std::numbers::pi;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const double x = ps.pos[i][0], y = ps.pos[i][1];
+    ps.vel[i] = Vec<2>{{real(std::sin(k * x) * std::cos(k * y)), real(-std::cos(k * x) * std::sin(k * y))}};
+  }
+  sim.initial_state_changed();
+}
+
 // A doubly periodic box with the Taylor-Green velocity u = U (sin x cos y, -cos x sin y), k = 2 pi:
 // no free surface and no wall, so no row of the pressure system is tied to a known pressure.
 std::string periodic_isph_box(double dp) {
@@ -434,17 +452,10 @@ struct PeriodicPressure {
 // (the velocity decays as exp(-2 nu k^2 t)), up to a constant.
 PeriodicPressure run_periodic_box(double dp) {
   CaseSpec c = read_case_text(periodic_isph_box(dp), "periodic_isph.toml");
-  RunOptions opt;
-  opt.log = nullptr;
-  opt.write_outputs = false;
-  Simulation<2> sim(c, opt);
+  Simulation<2> sim(c, silent_run());
   auto& ps = sim.particles();
   const double k = 2 * std::numbers::pi;
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const double x = ps.pos[i][0], y = ps.pos[i][1];
-    ps.vel[i] = Vec<2>{{real(std::sin(k * x) * std::cos(k * y)), real(-std::cos(k * x) * std::sin(k * y))}};
-  }
-  sim.initial_state_changed();
+  set_taylor_green_velocity(sim);
   for (int s = 0; s < 5; ++s) {
     sim.step();
     const PressureSolveStats& st = sim.isph()->last_solve();
@@ -502,22 +513,14 @@ double isph_box_energy_ratio(const std::string& viscosity) {
       periodic_box_case("density = 1.0\nsound_speed = 10.0\n" + viscosity,
                         "scheme = \"isph\"\ndp = 0.05\nkernel = \"wendland_c4\"\nh_over_dp = 2.0", 0.2),
       "isph_viscosity.toml");
-  RunOptions opt;
-  opt.log = nullptr;
-  opt.write_outputs = false;
-  Simulation<2> sim(c, opt);
+  Simulation<2> sim(c, silent_run());
   auto& ps = sim.particles();
-  const double k = 2 * std::numbers::pi;
   auto energy = [&] {
     double e = 0;
     for (std::size_t i = 0; i < ps.size(); ++i) e += 0.5 * ps.mass[i] * norm2(ps.vel[i]);
     return e;
   };
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const double x = ps.pos[i][0], y = ps.pos[i][1];
-    ps.vel[i] = Vec<2>{{real(std::sin(k * x) * std::cos(k * y)), real(-std::cos(k * x) * std::sin(k * y))}};
-  }
-  sim.initial_state_changed();
+  set_taylor_green_velocity(sim);
   const double e0 = energy();
   while (sim.state().time < 0.2 - 1e-9) sim.step();
   return energy() / e0;
