@@ -6,7 +6,7 @@ that measure ISPH outside `seiche validate` (isph-dam-break.sh, isph-preconditio
   scripts/isph_case.py cavity OUT.toml   the Re = 100 cavity at L/dp = 100, Wendland C2 at
                                          h = 1.5 dp, the lid 3 dp thick over the side walls
   scripts/isph_case.py dam OUT.toml      the Lobovsky dam break at H/dp = 30 (--resolution N: H/dp = N)
-options: --guard (walls.guard = "lennard_jones"; --guard-strength D: walls.guard_strength), --laplacian NAME, --surface NAME (isph.surface_condition),
+options: --guard (walls.guard = "lennard_jones"; --guard-strength D: walls.guard_strength; --guard-limit: isph.guard_limit), --laplacian NAME, --surface NAME (isph.surface_condition),
          --preconditioner jacobi|DROP,FILL, --tolerance TOL (isph.tolerance),
          --gradient-min-eigenvalue E (isph.gradient_min_eigenvalue),
          --position-update average|corrected (isph.position_update),
@@ -38,6 +38,7 @@ ap.add_argument('--position-update', choices=['average', 'corrected'], help='isp
 ap.add_argument('--nu', help='fluid.kinematic_viscosity (default the product\'s, 1e-6)')
 ap.add_argument('--alpha', help='fluid.viscosity = "artificial" with fluid.alpha = ALPHA')
 ap.add_argument('--guard-strength', help='walls.guard_strength (with --guard)')
+ap.add_argument('--guard-limit', action='store_true', help='isph.guard_limit = true')
 ap.add_argument('--resolution', type=int, help='dam: H/dp (default 30)')
 a = ap.parse_args()
 
@@ -83,6 +84,8 @@ if a.position_update:
     isph.append(f'position_update = "{a.position_update}"')
 if a.tolerance:
     isph.append(f'tolerance = {a.tolerance}')
+if a.guard_limit:
+    isph.append('guard_limit = true')
 if isph:
     t += '\n[isph]\n' + '\n'.join(isph) + '\n'
 t += '\n[shifting]\nmodel = "lind"\n' + (f'coefficient = {a.shifting}\n' if a.shifting else '')

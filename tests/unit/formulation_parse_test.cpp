@@ -270,6 +270,14 @@ TEST(FormulationParse, WallGuardReadsItsStrengthAndAppliesToPressureWalls) {
   expect_refused(with("", "[walls]\nguard_strength = 2.5\n"), "walls.guard_strength");
   expect_refused(with("", "[walls]\nmodel = \"repulsive\"\nguard = \"lennard_jones\"\n"), "walls.guard");
   expect_refused(with("", "[walls]\nguard = \"lj\"\n"), "walls.guard");
+  // isph.guard_limit: ISPH's, with the guard only.
+  const CaseSpec l = read_case_text(with("scheme = \"isph\"", "[isph]\nguard_limit = true\n\n[walls]\nguard = \"lennard_jones\"\n"), "l.toml");
+  EXPECT_TRUE(l.isph_guard_limit);
+  EXPECT_TRUE(l.isph_settings<2>().guard_limit);
+  EXPECT_FALSE(read_case_text(with("scheme = \"isph\"", "[walls]\nguard = \"lennard_jones\"\n"), "n.toml").isph_guard_limit);
+  expect_refused(with("scheme = \"isph\"", "[isph]\nguard_limit = true\n"), "isph.guard_limit", "walls.guard");
+  expect_refused(with("", "[isph]\nguard_limit = true\n\n[walls]\nguard = \"lennard_jones\"\n"), "isph.guard_limit",
+                 "sph.scheme = \"isph\" only");
 }
 
 TEST(FormulationParse, IsphPositionUpdate) {

@@ -52,5 +52,28 @@ TEST(WallGuard, SilentOnTheLatticeAndActingOnAParticlePassingIntoTheWall) {
   EXPECT_NEAR(guard_at(0, real(-0.25) * dp)[0], 0, 1e-6 * guard_at(0, real(-0.25) * dp)[1]);  // symmetric: straight up
 }
 
+// isph.guard_limit: the guard's velocity change over a step is at most 2 |u| + sqrt(D), the force
+// keeping its direction; a force under the limit is left as it is.
+TEST(WallGuard, StepLimitBoundsTheVelocityChangeToABounce) {
+  const real D = real(11.76), dt = real(4e-4);  // the dam break's D (max_speed^2) and an ISPH step
+  const Vec<2> u{{real(-6.5), real(0)}};        // a particle flying at a wall on its left
+  const Vec<2> weak{{real(100), real(50)}};     // |f| dt = 0.045 m/s
+  const Vec<2> w = guard_step_limited<2>(weak, u, D, dt);
+  EXPECT_EQ(w[0], weak[0]);
+  EXPECT_EQ(w[1], weak[1]);
+  // Half-way into r0 of a wall particle the force is about (2^12 - 2^4) D / r: 1e7 m/s^2, 4,000 m/s in one step.
+  const real dp = real(0.01), r0 = real(kGuardRadius) * dp;
+  const Vec<2> dx{{real(0.5) * r0, real(0)}};
+  const Vec<2> strong = lennard_jones_wall_acceleration<2>(dx, norm2(dx), D, r0);
+  ASSERT_GT(norm(strong) * dt, real(1000));
+  const Vec<2> s = guard_step_limited<2>(strong, u, D, dt);
+  EXPECT_NEAR(norm(s) * dt, 2 * 6.5 + std::sqrt(11.76), 1e-4) << "the bounce's 2 |u|, plus sqrt(D)";
+  EXPECT_GT(s[0], 0);  // still away from the wall
+  EXPECT_NEAR(s[1], 0, 1e-6);
+  // At rest inside the range: pushed out at most at sqrt(D) over the step.
+  const Vec<2> r = guard_step_limited<2>(strong, Vec<2>::zero(), D, dt);
+  EXPECT_NEAR(norm(r) * dt, std::sqrt(11.76), 1e-4);
+}
+
 }  // namespace
 }  // namespace seiche

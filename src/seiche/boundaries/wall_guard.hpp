@@ -10,6 +10,8 @@
 // wall surface (straight in front of a wall particle) or is passing between two of them (dp/2
 // from each at the gap's middle).
 
+#include <cmath>
+
 #include "seiche/core/vec.hpp"
 #include "seiche/neighbors/neighbor_loop.hpp"
 #include "seiche/particles/particle_set.hpp"
@@ -25,6 +27,20 @@ SEICHE_HD inline Vec<D> lennard_jones_wall_acceleration(const Vec<D>& dx, real r
   const real q2 = r0 * r0 / r2;  // (r0/r)^2
   const real q4 = q2 * q2;
   return dx * (d_coef * (q4 * q4 * q4 - q4) / r2);
+}
+
+// The guard's acceleration f on a particle of velocity u over a step dt, limited so that its
+// velocity change |f| dt is at most 2 |u| + sqrt(D): what an elastic bounce on the guard's
+// potential gives a particle that comes in at |u| (Monaghan's force is conservative), plus the
+// guard's own speed scale for a particle at rest inside its range. The force grows as r^-13: over
+// a step of ISPH's length (about ten of WCSPH's) a particle that enters the range at a few m/s
+// comes within a fraction of r0 of a wall particle before the force has acted, and the next step
+// would throw it out at many times its speed (isph.guard_limit, docs/formulations.md, "Measured at
+// stop 28").
+template <int D>
+SEICHE_HD inline Vec<D> guard_step_limited(const Vec<D>& f, const Vec<D>& u, real d_coef, real dt) {
+  const real fm = norm(f), cap = (real(2) * norm(u) + std::sqrt(d_coef)) / dt;
+  return fm > cap ? f * (cap / fm) : f;
 }
 
 // Calls add(a, f) with the guard's acceleration f of each fluid particle a that has wall

@@ -564,6 +564,7 @@ void read_formulation(Reader& r, CaseSpec& c) {
     p.tolerance = r.real_or("isph.tolerance", 1e-6);
     p.max_iterations = static_cast<int>(r.integer_or("isph.max_iterations", 1000));
     p.retry = r.boolean_or("isph.retry", true);
+    c.isph_guard_limit = r.boolean_or("isph.guard_limit", false);
     if (p.preconditioner == PreconditionerKind::IncompleteLU) {
       p.ilut_drop_tolerance = r.real_or("isph.ilut_drop_tolerance", 1e-4);
       p.ilut_fill_factor = static_cast<int>(r.integer_or("isph.ilut_fill_factor", 10));
@@ -576,7 +577,7 @@ void read_formulation(Reader& r, CaseSpec& c) {
       refuse(r, "isph", {"gmres_restart"}, "applies to isph.solver = \"gmres\" only");
   } else {
     refuse(r, "isph", {"solver", "preconditioner", "laplacian", "surface_condition", "gradient_min_eigenvalue", "position_update", "tolerance", "max_iterations", "gmres_restart", "ilut_drop_tolerance",
-                     "ilut_fill_factor", "retry"},
+                     "ilut_fill_factor", "retry", "guard_limit"},
            "applies to sph.scheme = \"isph\" only");
   }
   c.shifting = pick<ShiftingModel>(r, "shifting.model", "none", {{"none", ShiftingModel::None}, {"lind", ShiftingModel::Lind}});
@@ -722,6 +723,8 @@ CaseSpec read_root(const toml::table& root, const std::string& file, std::string
   } else if (r.has("walls.guard_strength")) {
     r.fail("walls.guard_strength", "applies with walls.guard = \"lennard_jones\" only");
   }
+  if (!guard && c.isph_guard_limit)  // read with the [isph] keys, above
+    r.fail("isph.guard_limit", "limits the wall guard's step: it needs walls.guard = \"lennard_jones\"");
   if (r.has("walls.ghost_velocity") && (c.walls != WallKind::Adami || !c.no_slip))
     r.fail("walls.ghost_velocity", "applies to no-slip \"adami\" walls only (walls.model = \"adami\", walls.slip = \"no_slip\")");
 

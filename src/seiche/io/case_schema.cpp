@@ -162,6 +162,10 @@ std::vector<KeySpec> make_schema() {
   s.push_back(key("isph.max_iterations", VT::Integer, "1000", "-",
                   "Iterations after which a solve counts as failed (isph.retry; when the last retry fails too, the run stops with the step, residual and iterations, and the last checkpoint is kept)."));
   s.back().at_least = 1.0;
+  s.push_back(key("isph.guard_limit", VT::Boolean, "false", "",
+                  "With walls.guard = \"lennard_jones\": the guard's velocity change over a step is at most 2 |u| + "
+                  "sqrt(D), an elastic bounce's, so that a particle that enters its range within one of ISPH's long "
+                  "steps is not thrown out at many times its speed (docs/formulations.md, \"Measured at stop 28\")."));
   s.push_back(key("isph.retry", VT::Boolean, "true", "",
                   "A solve that does not converge within isph.max_iterations, or whose BiCGSTAB breaks down, is solved "
                   "again from the same initial guess with the settings not in use, one change at a time: the incomplete LU "

@@ -81,6 +81,7 @@ struct CaseSpec {
   double repulsion_k = 0;  // walls.model = "repulsive": K of Monaghan & Kajtar (2009), m^2/s^2
   int repulsion_beta = 2;  // and their beta: dp over the wall particles' spacing
   double guard_strength = 0;  // walls.guard = "lennard_jones": D of Monaghan (1994), m^2/s^2; 0: no guard
+  bool isph_guard_limit = false;  // isph.guard_limit (boundaries/wall_guard.hpp, guard_step_limited)
   // [domain]
   bool domain_given = false;
   double domain_margin = 0.1;
@@ -159,6 +160,7 @@ IsphSettings<D> CaseSpec::isph_settings() const {
   s.no_slip = no_slip;
   s.ghost_velocity = ghost_velocity;
   s.guard_strength = static_cast<real>(guard_strength);
+  s.guard_limit = isph_guard_limit;
   s.solver = pressure_solver;
   s.laplacian = ppe_laplacian;
   s.surface = ppe_surface;

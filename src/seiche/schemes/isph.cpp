@@ -571,7 +571,9 @@ double Isph<D>::step(IntegratorState& st, const CellList<D>& cells, ParticleSet<
     ScopedTimer timer(slot(&StageTimes::boundary));
     guard_.assign(n, Vec<D>::zero());
     wall_guard_pass(cells, ps, s_.guard_strength, static_cast<real>(kGuardRadius) * s_.dp,
-                    [&](std::uint32_t a, const Vec<D>& f) { guard_[a] = f; });
+                    [&](std::uint32_t a, const Vec<D>& f) {
+                      guard_[a] = s_.guard_limit ? guard_step_limited<D>(f, ps.vel[a], s_.guard_strength, rdt) : f;
+                    });
   }
   {
     ScopedTimer timer(slot(&StageTimes::integration));

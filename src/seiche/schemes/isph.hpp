@@ -84,6 +84,7 @@ struct IsphSettings {
   bool no_slip = true;
   GhostVelocity ghost_velocity = GhostVelocity::Mean;  // no-slip walls (boundaries/wall_adami.hpp)
   real guard_strength = 0;  // D of the Lennard-Jones wall guard (boundaries/wall_guard.hpp); 0: off
+  bool guard_limit = false;  // the guard's velocity change per step limited (guard_step_limited; isph.guard_limit)
   PressureSolverSettings solver;
   PpeLaplacian laplacian = PpeLaplacian::Consistent;
   PpeSurface surface = PpeSurface::Dirichlet;  // physics/ppe.hpp
