@@ -288,7 +288,8 @@ TEST(ValidationCaseSetup, DamBreakKeysPerFormulation) {
       EXPECT_TRUE(c.pressure_solver.retry) << "a failed Jacobi solve is retried with the incomplete LU";
       EXPECT_DOUBLE_EQ(c.isph_gradient_min_eigenvalue, 0.25);
       EXPECT_EQ(c.isph_position_update, IsphPositionUpdate::Corrected);
-      EXPECT_DOUBLE_EQ(c.cfl, 0.15) << "three times ISPH's default step";
+      EXPECT_DOUBLE_EQ(c.cfl, 0.2) << "four times ISPH's default step";
+      EXPECT_TRUE(c.isph_guard_limit) << "the wall guard's step limited";
       EXPECT_EQ(c.viscosity, ViscosityKind::Artificial) << "the case file's artificial viscosity is kept";
       EXPECT_DOUBLE_EQ(c.alpha, 0.02) << "with the case file's alpha";
     } else {

@@ -117,9 +117,10 @@ std::vector<Override> dam_break_overrides(const Formulation& fm) {
   if (fm.key == "isph") {
     // Stop 28 (docs/formulations.md, "Measured at stop 28"): the case file's artificial viscosity
     // kept (WCSPH's pair term in the predictor, alpha = 0.02 with c0 as its speed scale), not
-    // water's laminar one, and 1.5 times the stop-26 step (time.cfl = 0.15 below): at H/dp = 30
-    // eight runs of eight reach the end at CFL 0.1 and at 0.15 (five of eight at 0.2), where
-    // without it one of eight did at 0.1 and none at 0.15.
+    // water's laminar one, with the wall guard's step limited (isph.guard_limit), and twice the
+    // stop-26 step (time.cfl = 0.2 below): at H/dp = 30 eight runs of eight reach the end at CFL
+    // 0.2 and 0.25; with the viscosity alone eight of eight at CFL 0.15, five at 0.2; without
+    // either one of eight at 0.1 and none at 0.15.
     std::erase_if(ov, [](const Override& o) { return o.key == "fluid.viscosity" || o.key == "fluid.alpha"; });
     ov.push_back({"isph.laplacian", std::string("morris")});
     ov.push_back({"walls.guard", std::string("lennard_jones")});
@@ -135,12 +136,13 @@ std::vector<Override> dam_break_overrides(const Formulation& fm) {
     // Stop 26 (docs/formulations.md, "Measured at stop 26"; eight runs each at H/dp = 30): the
     // correction's gradient left as it stands where the renormalisation matrix's smallest
     // eigenvalue is below 0.25 (thin jets and splashes), the positions advanced with the corrected
-    // velocity, and twice the default step (three times since stop 28). Median stop 1.33 s (t* 7.6), six of eight past the
+    // velocity, and twice the default step (four times since stop 28). Median stop 1.33 s (t* 7.6), six of eight past the
     // plateau window, the earliest at 1.12 s; with the stop-25 keys 1.20 s, four of sixteen past
     // it, the earliest at 0.46 s.
     ov.push_back({"isph.gradient_min_eigenvalue", 0.25});
     ov.push_back({"isph.position_update", std::string("corrected")});
-    ov.push_back({"time.cfl", 0.15});
+    ov.push_back({"isph.guard_limit", true});
+    ov.push_back({"time.cfl", 0.2});
   }
   return ov;
 }
