@@ -23,6 +23,7 @@ seiche_test(unit_tests unit
   unit/eos_test.cpp
   unit/geometry_test.cpp
   unit/case_parse_test.cpp
+  unit/case_keys_test.cpp
   unit/checkpoint_test.cpp
   unit/particle_estimate_test.cpp
   unit/integrator_rates_test.cpp

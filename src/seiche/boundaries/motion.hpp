@@ -19,6 +19,7 @@ struct MotionSpec {
   double frequency = 0;             // Hz
   double phase = 0;                 // rad
   double start = 0;                 // s: at rest before this time
+  bool operator==(const MotionSpec&) const = default;
 };
 
 // d(t) = A [sin(w (t - t0) + phi) - sin(phi)] (sinusoidal), v (t - t0) (linear), for t >= t0.

@@ -36,6 +36,7 @@ struct GeometryBlock {
   MotionSpec motion;                                 // wall: prescribed motion
   int material = 0;                                  // fluid, wall: row of the case's material table
   std::string key;                                   // "geometry[i]", for messages
+  bool operator==(const GeometryBlock&) const = default;
 };
 
 template <int D>

@@ -177,11 +177,7 @@ class Reader {
     if (!v) missing(path);
     return *v;
   }
-  double real_or(const std::string& path, double def) {
-    if (auto v = real_opt(path)) return *v;
-    record(path, fmt::format("{}", def), "default");
-    return def;
-  }
+
 
   std::optional<long long> integer_opt(const std::string& path) {
     const toml::node* n = node(path);
@@ -196,11 +192,7 @@ class Reader {
     record(path, fmt::format("{}", v), "file");
     return v;
   }
-  long long integer_or(const std::string& path, long long def) {
-    if (auto v = integer_opt(path)) return *v;
-    record(path, fmt::format("{}", def), "default");
-    return def;
-  }
+
 
   bool boolean_or(const std::string& path, bool def) {
     const toml::node* n = node(path);
@@ -355,6 +347,60 @@ class Reader {
 
   void derived(const std::string& path, const std::string& value) { out_.push_back({path, value, "derived", 0, 0}); }
 
+  // A scalar key's value from the file (type, bounds and choice checked, recorded), or none.
+  KeyValue given(const std::string& path, const KeySpec& k) {
+    switch (k.type) {
+      case ValueType::Real:
+        if (auto v = real_opt(path)) return *v;
+        return {};
+      case ValueType::Integer:
+        if (auto v = integer_opt(path)) return *v;
+        return {};
+      case ValueType::Boolean:
+        if (!has(path)) return {};
+        return boolean_or(path, false);
+      case ValueType::String:
+        if (auto v = string_opt(path)) return *v;
+        return {};
+      default:
+        throw std::logic_error("schema key " + path + " is not a scalar");
+    }
+  }
+
+  // A scalar key, read as its declaration says (io/case_schema.cpp): the file's value, or the
+  // declared default, lands where the declaration puts it in `t`. A default that follows from
+  // other keys is `rule` (the declaration has none then); a key declared without a default
+  // that this table needs is `need`'s. Returns the value.
+  template <class Target>
+  KeyValue read(const std::string& path, Target& t, KeyValue rule = {}, const char* origin = "default") {
+    const KeySpec& k = spec(path);
+    const auto& land = k.landing(static_cast<const Target*>(nullptr));
+    if (!land) throw std::logic_error("schema key " + path + " lands nowhere in this table");
+    const bool ruled = !std::holds_alternative<std::monostate>(rule);
+    if (ruled && !std::holds_alternative<std::monostate>(k.default_value))
+      throw std::logic_error("schema key " + path + " has a declared default and a rule");
+    KeyValue v = given(path, k);
+    if (std::holds_alternative<std::monostate>(v)) {
+      if (k.required) missing(path);
+      v = ruled ? std::move(rule) : k.default_value;
+      if (std::holds_alternative<std::monostate>(v)) throw std::logic_error("schema key " + path + " has no default");
+      if (k.type == ValueType::Real)
+        if (const auto* i = std::get_if<long long>(&v)) v = static_cast<double>(*i);
+      record(path, key_value_text(v), origin);
+    }
+    land(t, v);
+    return v;
+  }
+  // A key this table must have, though the schema cannot mark it required (a box's min, not a disc's).
+  template <class Target>
+  KeyValue need(const std::string& path, Target& t) {
+    const KeySpec& k = spec(path);
+    KeyValue v = given(path, k);
+    if (std::holds_alternative<std::monostate>(v)) missing(path);
+    k.landing(static_cast<const Target*>(nullptr))(t, v);
+    return v;
+  }
+
   [[noreturn]] void missing(const std::string& path) const {
     const KeySpec& k = spec(path);
     fail(path, fmt::format("missing required key{}: {}", k.unit.empty() || k.unit == "-" ? "" : " [" + k.unit + "]", k.doc));
@@ -402,15 +448,6 @@ std::string stem_of(const std::string& file) {
   return std::filesystem::path(file).stem().string();
 }
 
-template <class E>
-E pick(Reader& r, const std::string& path, const std::string& def,
-       const std::vector<std::pair<const char*, E>>& table) {
-  const std::string v = r.string_or(path, def);
-  for (const auto& [name, e] : table)
-    if (v == name) return e;
-  r.fail(path, "unhandled choice " + v);
-}
-
 void copy3(const std::vector<double>& v, double out[3]) {
   for (std::size_t i = 0; i < 3; ++i) out[i] = i < v.size() ? v[i] : 0.0;
 }
@@ -443,19 +480,17 @@ void read_materials(Reader& r, CaseSpec& c) {
   for (std::size_t i = 0; i < n; ++i) {
     const std::string p = fmt::format("materials[{}].", i);
     MaterialSpec m;
-    m.name = r.string(p + "name");
+    apply_declared_defaults(m);
+    r.read(p + "name", m);
     check_material_name(r, c, p + "name", m.name);
-    m.rho0 = r.real_or(p + "density", 1000.0);
+    r.read(p + "density", m);
     const auto c0 = r.real_opt(p + "sound_speed");
     const auto vmax = r.real_opt(p + "max_speed");
     if (c0 && vmax) r.fail(p + "max_speed", fmt::format("give {}sound_speed or {}max_speed, not both", p, p));
     if (!c0 && !vmax) r.fail(fmt::format("materials[{}]", i), fmt::format("missing {}sound_speed or {}max_speed (c0 = 10 x max_speed)", p, p));
     m.c0 = c0 ? *c0 : 10.0 * *vmax;
     if (!c0) r.derived(p + "sound_speed", fmt::format("{:.10g}", m.c0));
-    m.gamma = r.real_or(p + "gamma", 7.0);
-    m.p_background = r.real_or(p + "background_pressure", 0.0);
-    m.alpha = r.real_or(p + "alpha", 0.01);
-    m.nu = r.real_or(p + "kinematic_viscosity", 1e-6);
+    for (const char* k : {"gamma", "background_pressure", "alpha", "kinematic_viscosity"}) r.read(p + k, m);
     c.extra_materials.push_back(std::move(m));
   }
   if (n == 0) return;
@@ -482,13 +517,12 @@ void read_geometry(Reader& r, CaseSpec& c) {
   for (std::size_t i = 0; i < n; ++i) {
     const std::string p = fmt::format("geometry[{}].", i);
     GeometryBlock g;
+    apply_declared_defaults(g);
     g.key = fmt::format("geometry[{}]", i);
-    const std::string shape = r.string(p + "shape");
-    const std::string kind = r.string(p + "kind");
-    g.kind = kind == "fluid" ? BlockKind::Fluid : kind == "wall" ? BlockKind::Wall : BlockKind::Void;
+    const std::string shape = std::get<std::string>(r.read(p + "shape", g));
+    const std::string kind = std::get<std::string>(r.read(p + "kind", g));
     std::set<std::string> allowed = {"shape", "kind", "fill", "layers", "side", "open"};
     if (shape == "box") {
-      g.shape = ShapeKind::Box;
       copy3(r.reals(p + "min"), g.min);
       copy3(r.reals(p + "max"), g.max);
       for (int d = 0; d < c.dim; ++d)
@@ -498,25 +532,23 @@ void read_geometry(Reader& r, CaseSpec& c) {
     } else if (shape == "disc" || shape == "sphere") {
       if (shape == "disc" && c.dim != 2) r.fail(p + "shape", "\"disc\" is a 2-D shape; use \"sphere\" in 3-D");
       if (shape == "sphere" && c.dim != 3) r.fail(p + "shape", "\"sphere\" is a 3-D shape; use \"disc\" in 2-D");
-      g.shape = ShapeKind::Sphere;
       copy3(r.reals(p + "center"), g.center);
-      g.radius = r.real(p + "radius");
+      r.need(p + "radius", g);
       allowed.insert({"center", "radius"});
     } else {
       if (c.dim != 3) r.fail(p + "shape", "\"cylinder\" is a 3-D shape; use \"box\" or \"disc\" in 2-D");
-      g.shape = ShapeKind::Cylinder;
       copy3(r.reals(p + "start"), g.start);
       copy3(r.reals(p + "end"), g.end);
       double len2 = 0;
       for (int d = 0; d < 3; ++d) len2 += (g.end[d] - g.start[d]) * (g.end[d] - g.start[d]);
       if (!(len2 > 0)) r.fail(p + "end", "must differ from start (the cylinder has no length)");
-      g.radius = r.real(p + "radius");
+      r.need(p + "radius", g);
       allowed.insert({"start", "end", "radius"});
     }
-    g.fill = r.string_or(p + "fill", "solid") == "hollow" ? Fill::Hollow : Fill::Solid;
+    r.read(p + "fill", g);
     if (g.fill == Fill::Hollow) {
-      g.layers = static_cast<int>(r.integer_or(p + "layers", default_layers));
-      g.side = r.string_or(p + "side", "outside") == "inside" ? Side::Inside : Side::Outside;
+      r.read(p + "layers", g, static_cast<long long>(default_layers));
+      r.read(p + "side", g);
       g.open = r.strings_or(p + "open");
       for (const auto& f : g.open) {
         const bool box_face = f.size() == 2 && (f[0] == '-' || f[0] == '+');
@@ -545,30 +577,28 @@ void read_geometry(Reader& r, CaseSpec& c) {
       }
       const auto pressure = r.field_opt(p + "pressure");
       if (pressure) g.pressure_expr = pressure->expr.empty() ? fmt::format("{}", pressure->number) : pressure->expr;
-      g.hydrostatic = r.boolean_or(p + "hydrostatic", !pressure);
+      r.read(p + "hydrostatic", g, !pressure);
       if (pressure && g.hydrostatic)
         r.fail(p + "hydrostatic", "cannot be true with a pressure given: the block's initial pressure is its pressure key");
-      g.jitter = r.real_or(p + "jitter", 0.0);
+      r.read(p + "jitter", g);
       if (g.jitter > 0)
-        g.seed = r.integer_or(p + "seed", 1);
+        r.read(p + "seed", g);
       else if (r.has(p + "seed"))
         r.fail(p + "seed", "applies with a jitter above 0 only");
       allowed.insert({"velocity", "pressure", "hydrostatic", "jitter", "seed"});
     }
     if (g.kind == BlockKind::Wall) {
       allowed.insert("motion");
-      const std::string type = r.string_or(p + "motion.type", "none");
+      const std::string type = std::get<std::string>(r.read(p + "motion.type", g));
       const std::string m = p + "motion.";
       if (type == "linear" || type == "sliding") {
-        g.motion.kind = type == "linear" ? MotionKind::Linear : MotionKind::Sliding;
         copy3(r.reals(m + "velocity"), g.motion.velocity);
       } else if (type == "sinusoidal") {
-        g.motion.kind = MotionKind::Sinusoidal;
         copy3(r.reals(m + "amplitude"), g.motion.amplitude);
-        g.motion.frequency = r.real(m + "frequency");
-        g.motion.phase = r.real_or(m + "phase", 0.0);
+        r.need(m + "frequency", g);
+        r.read(m + "phase", g);
       }
-      if (type != "none") g.motion.start = r.real_or(m + "start", 0.0);
+      if (type != "none") r.read(m + "start", g);
       const std::set<std::string> keys_of_type =
           (type == "linear" || type == "sliding") ? std::set<std::string>{"type", "velocity", "start"}
           : type == "sinusoidal" ? std::set<std::string>{"type", "amplitude", "frequency", "phase", "start"}
@@ -610,16 +640,13 @@ void read_probes(Reader& r, CaseSpec& c, const char* table, std::vector<ProbeSpe
   for (std::size_t i = 0; i < n; ++i) {
     const std::string p = fmt::format("{}[{}].", base, i);
     ProbeSpec s;
-    s.name = r.string(p + "name");
+    apply_declared_defaults(s);
+    r.read(p + "name", s);
     if (s.name.empty() || s.name.find_first_of(", \t\"") != std::string::npos)
       r.fail(p + "name", "must be non-empty, without commas, spaces or quotes (it names a CSV column)");
     if (!names.insert(s.name).second) r.fail(p + "name", fmt::format("\"{}\" names another probe already", s.name));
     copy3(r.reals(p + "position"), s.position);
-    if (std::string(table) == "level")
-      s.surface = pick<LevelSurface>(r, p + "surface", "highest",
-                                     {{"highest", LevelSurface::Highest}, {"floor_layer", LevelSurface::FloorLayer}});
-    else
-      s.fluid_only = pick<bool>(r, p + "particles", "all", {{"all", false}, {"fluid", true}});
+    r.read(p + (std::string(table) == "level" ? "surface" : "particles"), s);
     out.push_back(s);
   }
   (void)c;
@@ -635,47 +662,33 @@ void refuse(Reader& r, const std::string& table, std::initializer_list<const cha
 void read_formulation(Reader& r, CaseSpec& c) {
   const bool riemann = c.scheme == SchemeKind::Riemann, isph = c.scheme == SchemeKind::Isph;
   if (riemann) {
-    c.riemann_solver = pick<RiemannSolverKind>(r, "sph.riemann_solver", "zhang_limited",
-                                               {{"zhang_limited", RiemannSolverKind::ZhangLimited},
-                                                {"parshikov_medin", RiemannSolverKind::ParshikovMedin}});
+    r.read("sph.riemann_solver", c);
     if (c.riemann_solver == RiemannSolverKind::ZhangLimited)
-      c.riemann_eta = r.real_or("sph.riemann_eta", 3.0);
+      r.read("sph.riemann_eta", c);
     else
       refuse(r, "sph", {"riemann_eta"}, "applies to sph.riemann_solver = \"zhang_limited\" only");
-    c.riemann_hydrostatic_correction = r.boolean_or("sph.riemann_hydrostatic_correction", false);
+    r.read("sph.riemann_hydrostatic_correction", c);
   } else {
     refuse(r, "sph", {"riemann_solver", "riemann_eta", "riemann_hydrostatic_correction"},
            "applies to sph.scheme = \"riemann\" only");
   }
   if (isph) {
-    PressureSolverSettings& p = c.pressure_solver;
-    p.solver = pick<LinearSolverKind>(r, "isph.solver", "bicgstab",
-                                      {{"bicgstab", LinearSolverKind::BiCGSTAB}, {"gmres", LinearSolverKind::GMRES}});
-    p.preconditioner = pick<PreconditionerKind>(r, "isph.preconditioner", "ilut",
-                                                {{"ilut", PreconditionerKind::IncompleteLU}, {"jacobi", PreconditionerKind::Jacobi}});
-    c.ppe_laplacian = pick<PpeLaplacian>(r, "isph.laplacian", "consistent",
-                                         {{"consistent", PpeLaplacian::Consistent}, {"morris", PpeLaplacian::Morris}});
-    c.ppe_surface = pick<PpeSurface>(r, "isph.surface_condition", "dirichlet",
-                                     {{"dirichlet", PpeSurface::Dirichlet}, {"missing_volume", PpeSurface::MissingVolume}});
+    for (const char* k : {"isph.solver", "isph.preconditioner", "isph.laplacian", "isph.surface_condition"}) r.read(k, c);
     if (c.ppe_surface == PpeSurface::MissingVolume && c.ppe_laplacian != PpeLaplacian::Morris)
       r.fail("isph.surface_condition",
              "\"missing_volume\" needs isph.laplacian = \"morris\": the consistent Laplacian's correction sees the "
              "particles of the support only, not the air, and with it a still tank's solve fails (docs/formulations.md)");
-    c.isph_gradient_min_eigenvalue = r.real_or("isph.gradient_min_eigenvalue", 0.0);
-    c.isph_position_update = pick<IsphPositionUpdate>(
-        r, "isph.position_update", "average", {{"average", IsphPositionUpdate::Average}, {"corrected", IsphPositionUpdate::Corrected}});
-    p.tolerance = r.real_or("isph.tolerance", 1e-6);
-    p.max_iterations = static_cast<int>(r.integer_or("isph.max_iterations", 1000));
-    p.retry = r.boolean_or("isph.retry", true);
-    c.isph_guard_limit = r.boolean_or("isph.guard_limit", false);
-    if (p.preconditioner == PreconditionerKind::IncompleteLU) {
-      p.ilut_drop_tolerance = r.real_or("isph.ilut_drop_tolerance", 1e-4);
-      p.ilut_fill_factor = static_cast<int>(r.integer_or("isph.ilut_fill_factor", 10));
+    for (const char* k : {"isph.gradient_min_eigenvalue", "isph.position_update", "isph.tolerance", "isph.max_iterations",
+                          "isph.retry", "isph.guard_limit"})
+      r.read(k, c);
+    if (c.pressure_solver.preconditioner == PreconditionerKind::IncompleteLU) {
+      r.read("isph.ilut_drop_tolerance", c);
+      r.read("isph.ilut_fill_factor", c);
     } else {
       refuse(r, "isph", {"ilut_drop_tolerance", "ilut_fill_factor"}, "applies to isph.preconditioner = \"ilut\" only");
     }
-    if (p.solver == LinearSolverKind::GMRES)
-      p.gmres_restart = static_cast<int>(r.integer_or("isph.gmres_restart", 30));
+    if (c.pressure_solver.solver == LinearSolverKind::GMRES)
+      r.read("isph.gmres_restart", c);
     else
       refuse(r, "isph", {"gmres_restart"}, "applies to isph.solver = \"gmres\" only");
   } else {
@@ -683,19 +696,14 @@ void read_formulation(Reader& r, CaseSpec& c) {
                      "ilut_fill_factor", "retry", "guard_limit"},
            "applies to sph.scheme = \"isph\" only");
   }
-  c.shifting = pick<ShiftingModel>(r, "shifting.model", "none", {{"none", ShiftingModel::None}, {"lind", ShiftingModel::Lind}});
+  r.read("shifting.model", c);
   if (c.shifting == ShiftingModel::Lind)
-    c.shifting_coefficient = r.real_or("shifting.coefficient", 2.0);
+    r.read("shifting.coefficient", c);
   else
     refuse(r, "shifting", {"coefficient"}, "applies to shifting.model = \"lind\" only");
   if (isph || c.shifting == ShiftingModel::Lind) {
-    c.free_surface_criterion = pick<FreeSurfaceCriterion>(
-        r, "free_surface.criterion", "divergence",
-        {{"divergence", FreeSurfaceCriterion::Divergence},
-         {"eigenvalue", FreeSurfaceCriterion::Eigenvalue},
-         {"marrone", FreeSurfaceCriterion::Marrone}});
-    c.free_surface_threshold =
-        r.real_or("free_surface.threshold", double(default_free_surface_threshold(c.free_surface_criterion, c.dim)));
+    r.read("free_surface.criterion", c);
+    r.read("free_surface.threshold", c, double(default_free_surface_threshold(c.free_surface_criterion, c.dim)));
   } else {
     refuse(r, "free_surface", {"criterion", "threshold"},
            "applies to sph.scheme = \"isph\" and shifting.model = \"lind\" only (nothing else looks for the free surface)");
@@ -704,6 +712,7 @@ void read_formulation(Reader& r, CaseSpec& c) {
 
 CaseSpec read_root(const toml::table& root, const std::string& file, std::string text) {
   CaseSpec c;
+  apply_declared_defaults(c);
   c.file = file;
   c.source_text = std::move(text);
   Reader r(root, file, c.settings);
@@ -720,14 +729,14 @@ CaseSpec read_root(const toml::table& root, const std::string& file, std::string
   }
   r.validate_table(root, "");
 
-  c.name = r.string_or("case.name", stem_of(file));
+  r.read("case.name", c, stem_of(file));
   if (c.name.empty() || c.name.find_first_of("/\\") != std::string::npos)
     r.fail("case.name", "must be non-empty and free of path separators (it names output files)");
-  r.string_or("case.description", "");
-  r.integer_or("case.dimension", c.dim);
-  c.end_time = r.real("case.end_time");
+  r.read("case.description", c);
+  r.read("case.dimension", c);
+  r.read("case.end_time", c);
 
-  c.rho0 = r.real_or("fluid.density", 1000.0);
+  r.read("fluid.density", c);
   const auto c0 = r.real_opt("fluid.sound_speed");
   const auto vmax = r.real_opt("fluid.max_speed");
   if (c0 && vmax) r.fail("fluid.max_speed", "give fluid.sound_speed or fluid.max_speed, not both");
@@ -735,45 +744,38 @@ CaseSpec read_root(const toml::table& root, const std::string& file, std::string
     r.fail("fluid", "missing fluid.sound_speed or fluid.max_speed (c0 = 10 x max_speed; for a dam break of height H, max_speed = 2 sqrt(g H): docs/case-reference.md)");
   c.c0 = c0 ? *c0 : 10.0 * *vmax;
   if (!c0) r.derived("fluid.sound_speed", fmt::format("{:.10g}", c.c0));
-  c.gamma = r.real_or("fluid.gamma", 7.0);
-  c.p_background = r.real_or("fluid.background_pressure", 0.0);
+  r.read("fluid.gamma", c);
+  r.read("fluid.background_pressure", c);
   // The formulation first: some defaults depend on it.
-  c.scheme = pick<SchemeKind>(r, "sph.scheme", "wcsph",
-                              {{"wcsph", SchemeKind::Wcsph}, {"riemann", SchemeKind::Riemann}, {"isph", SchemeKind::Isph}});
+  r.read("sph.scheme", c);
   const bool isph = c.scheme == SchemeKind::Isph, riemann = c.scheme == SchemeKind::Riemann;
-  c.viscosity = pick<ViscosityKind>(r, "fluid.viscosity", isph ? "laminar" : riemann ? "none" : "artificial",
-                                    {{"artificial", ViscosityKind::Artificial}, {"laminar", ViscosityKind::Laminar}, {"none", ViscosityKind::None}});
-  c.alpha = r.real_or("fluid.alpha", 0.01);
-  c.nu = r.real_or("fluid.kinematic_viscosity", 1e-6);
-  c.viscosity_lattice_correction = r.string_or("fluid.viscosity_correction", "none") == "lattice";
+  r.read("fluid.viscosity", c, std::string(isph ? "laminar" : riemann ? "none" : "artificial"));
+  r.read("fluid.alpha", c);
+  r.read("fluid.kinematic_viscosity", c);
+  r.read("fluid.viscosity_correction", c);
   if (c.viscosity_lattice_correction && c.viscosity != ViscosityKind::Laminar)
     r.fail("fluid.viscosity_correction", "\"lattice\" corrects the laminar viscosity only (fluid.viscosity = \"laminar\")");
-  c.fluid_name = r.string_or("fluid.name", "water");
+  r.read("fluid.name", c);
   check_material_name(r, c, "fluid.name", c.fluid_name);
   read_materials(r, c);
 
   const auto g = r.reals_or("physics.gravity", c.dim == 2 ? std::vector<double>{0, -9.81} : std::vector<double>{0, 0, -9.81});
   copy3(g, c.gravity);
 
-  c.dp = r.real("sph.dp");
-  c.kernel = pick<KernelKind>(r, "sph.kernel", "wendland_c2",
-                              {{"wendland_c2", KernelKind::WendlandC2}, {"wendland_c4", KernelKind::WendlandC4},
-                               {"cubic_spline", KernelKind::CubicSpline}, {"quintic_spline", KernelKind::QuinticSpline}});
-  c.h_over_dp = r.real_or("sph.h_over_dp", 1.5);
+  r.read("sph.dp", c);
+  r.read("sph.kernel", c);
+  r.read("sph.h_over_dp", c);
   c.h = c.h_over_dp * c.dp;
   r.derived("sph.h", fmt::format("{:.10g}", c.h));
-  c.density = pick<DensityKind>(r, "sph.density", "continuity",
-                                {{"continuity", DensityKind::Continuity}, {"summation", DensityKind::Summation}});
-  c.diffusion = pick<DiffusionKind>(r, "sph.density_diffusion", c.scheme == SchemeKind::Wcsph ? "fourtakas" : "none",
-                                    {{"none", DiffusionKind::None}, {"molteni", DiffusionKind::Molteni},
-                                     {"antuono", DiffusionKind::Antuono}, {"fourtakas", DiffusionKind::Fourtakas}});
+  r.read("sph.density", c);
+  r.read("sph.density_diffusion", c, std::string(c.scheme == SchemeKind::Wcsph ? "fourtakas" : "none"));
   if (c.scheme != SchemeKind::Wcsph && c.diffusion != DiffusionKind::None)
     r.fail("sph.density_diffusion",
            riemann ? "sph.scheme = \"riemann\" diffuses density through its Riemann solver (U* in the continuity equation): "
                      "remove sph.density_diffusion or set it to \"none\""
                    : "sph.scheme = \"isph\" keeps the density constant: remove sph.density_diffusion or set it to \"none\"");
-  c.delta = r.real_or("sph.delta", 0.1);
-  c.filter_every = static_cast<int>(r.integer_or("sph.density_filter_every", 0));
+  r.read("sph.delta", c);
+  r.read("sph.density_filter_every", c);
   if (isph && c.density == DensityKind::Summation)
     r.fail("sph.density", "sph.scheme = \"isph\" keeps the density at rho0 (it solves for the pressure): remove sph.density");
   if (isph && c.filter_every > 0)
@@ -784,17 +786,12 @@ CaseSpec read_root(const toml::table& root, const std::string& file, std::string
     for (const char* k : {"time.integrator", "time.verlet_euler_every", "time.compensated_sums"})
       if (r.has(k)) r.fail(k, "sph.scheme = \"isph\" advances with its own projection step (seed eq. 22): remove it");
   } else {
-    c.integrator = pick<IntegratorKind>(r, "time.integrator", "symplectic",
-                                        {{"symplectic", IntegratorKind::Symplectic}, {"leapfrog", IntegratorKind::Leapfrog},
-                                         {"verlet", IntegratorKind::Verlet}});
-    c.verlet_euler_every = static_cast<int>(r.integer_or("time.verlet_euler_every", 40));
-    c.compensated_sums = r.boolean_or("time.compensated_sums", false);
+    for (const char* k : {"time.integrator", "time.verlet_euler_every", "time.compensated_sums"}) r.read(k, c);
   }
-  c.cfl = r.real_or("time.cfl", isph ? 0.05 : 0.2);
-  c.dt_max = r.real_opt("time.dt_max").value_or(0.0);
+  r.read("time.cfl", c, isph ? 0.05 : 0.2);
+  if (r.has("time.dt_max")) r.read("time.dt_max", c);  // absent: no limit
 
-  c.walls = pick<WallKind>(r, "walls.model", "adami",
-                           {{"adami", WallKind::Adami}, {"dynamic", WallKind::Dynamic}, {"repulsive", WallKind::Repulsive}});
+  r.read("walls.model", c);
   if (isph && c.walls != WallKind::Adami)
     r.fail("walls.model", "sph.scheme = \"isph\" needs the dummy particles of \"adami\": their pressure is extrapolated "
                           "from the fluid's in the pressure Poisson equation");
@@ -806,26 +803,22 @@ CaseSpec read_root(const toml::table& root, const std::string& file, std::string
     r.fail("walls.model", "\"repulsive\" wall particles only push the fluid; sph.density = \"summation\" would count them "
                           "as fluid mass: use the continuity density (remove sph.density) or \"adami\" or \"dynamic\" walls");
   if (c.walls == WallKind::Repulsive) {
-    const auto k = r.real_opt("walls.repulsion_k");
-    c.repulsion_k = k ? *k : c.c0 * c.c0 / 400.0;
+    r.read("walls.repulsion_k", c, c.c0 * c.c0 / 400.0, "derived");
     if (!(c.repulsion_k > 0)) r.fail("walls.repulsion_k", "must be positive (a speed squared, m^2/s^2)");
-    if (!k) r.derived("walls.repulsion_k", fmt::format("{:.10g}", c.repulsion_k));
-    c.repulsion_beta = static_cast<int>(r.integer_or("walls.repulsion_beta", 2));
+    r.read("walls.repulsion_beta", c);
   } else {
     for (const char* k : {"walls.repulsion_k", "walls.repulsion_beta"})
       if (r.has(k)) r.fail(k, "applies to walls.model = \"repulsive\" only");
   }
-  c.no_slip = r.string_or("walls.slip", "no_slip") == "no_slip";
-  c.ghost_velocity = pick<GhostVelocity>(r, "walls.ghost_velocity", "mean",
-                                         {{"mean", GhostVelocity::Mean}, {"extrapolated", GhostVelocity::Extrapolated}});
-  const bool guard = pick<bool>(r, "walls.guard", "none", {{"none", false}, {"lennard_jones", true}});
+  r.read("walls.slip", c);
+  r.read("walls.ghost_velocity", c);
+  r.read("walls.guard", c);
+  const bool guard = c.wall_guard;
   if (guard && c.walls == WallKind::Repulsive)
     r.fail("walls.guard", "\"repulsive\" walls are themselves a force: the guard is for \"adami\" and \"dynamic\" walls");
   if (guard) {
-    const auto d = r.real_opt("walls.guard_strength");
-    c.guard_strength = d ? *d : c.c0 * c.c0 / 100.0;
+    r.read("walls.guard_strength", c, c.c0 * c.c0 / 100.0, "derived");
     if (!(c.guard_strength > 0)) r.fail("walls.guard_strength", "must be positive (a speed squared, m^2/s^2)");
-    if (!d) r.derived("walls.guard_strength", fmt::format("{:.10g}", c.guard_strength));
   } else if (r.has("walls.guard_strength")) {
     r.fail("walls.guard_strength", "applies with walls.guard = \"lennard_jones\" only");
   }
@@ -845,7 +838,7 @@ CaseSpec read_root(const toml::table& root, const std::string& file, std::string
       if (!(c.domain_max[d] > c.domain_min[d]))
         r.fail("domain.max", fmt::format("must exceed domain.min on every axis (axis {})", "xyz"[d]));
   }
-  c.domain_margin = r.real_or("domain.margin", 0.1);
+  r.read("domain.margin", c);
   for (const auto& ax : r.strings_or("domain.periodic")) {
     const int a = ax[0] - 'x';
     if (a >= c.dim) r.fail("domain.periodic", fmt::format("axis \"{}\" does not exist in {}-D", ax, c.dim));
@@ -855,12 +848,12 @@ CaseSpec read_root(const toml::table& root, const std::string& file, std::string
 
   read_geometry(r, c);
 
-  c.output_dir = r.string_or("output.directory", "results/" + c.name);
+  r.read("output.directory", c, "results/" + c.name);
   if (c.output_dir.empty()) r.fail("output.directory", "must not be empty");
-  c.frame_interval = r.real_or("output.frame_interval", c.end_time / 50);
-  c.checkpoint_interval = r.real_or("output.checkpoint_interval", c.end_time / 10);
-  c.log_interval = r.real_or("output.log_interval", 10.0);
-  c.probe_interval = r.real_or("probes.interval", c.frame_interval / 20);
+  r.read("output.frame_interval", c, c.end_time / 50);
+  r.read("output.checkpoint_interval", c, c.end_time / 10);
+  r.read("output.log_interval", c);
+  r.read("probes.interval", c, c.frame_interval / 20);
   // Outputs a run could never write: each count is bounded, so that no loop or directory grows
   // without a limit a user set by accident.
   for (const auto& [key, interval, most, what] :

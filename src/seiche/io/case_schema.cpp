@@ -4,10 +4,99 @@
 
 #include <map>
 #include <regex>
+#include <stdexcept>
+#include <type_traits>
+
+#include "seiche/io/case_spec.hpp"
 
 namespace seiche {
 
+std::string key_value_text(const KeyValue& v) {
+  if (const auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+  if (const auto* i = std::get_if<long long>(&v)) return fmt::format("{}", *i);
+  if (const auto* d = std::get_if<double>(&v)) return fmt::format("{}", *d);
+  if (const auto* t = std::get_if<std::string>(&v)) return "\"" + *t + "\"";
+  return "";
+}
+
+std::string KeySpec::default_doc() const {
+  if (!default_text.empty()) return default_text;
+  if (const auto* t = std::get_if<std::string>(&default_value)) return t->empty() ? "\"\"" : *t;  // a choice's name, unquoted
+  static const std::regex exponent("e([-+])0+([0-9])");  // 1e-06 as 1e-6
+  return std::regex_replace(key_value_text(default_value), exponent, "e$1$2");
+}
+
 namespace {
+
+// A declared value as the type of the member it lands in (integers and numbers convert).
+template <class T>
+T value_as(const KeyValue& v) {
+  if constexpr (std::is_same_v<T, bool>) {
+    return std::get<bool>(v);
+  } else if constexpr (std::is_arithmetic_v<T>) {
+    if (const auto* i = std::get_if<long long>(&v)) return static_cast<T>(*i);
+    return static_cast<T>(std::get<double>(v));
+  } else {
+    return std::get<std::string>(v);
+  }
+}
+
+template <class Target>
+constexpr auto landing_member() {
+  if constexpr (std::is_same_v<Target, CaseSpec>) return &KeySpec::to_case;
+  else if constexpr (std::is_same_v<Target, MaterialSpec>) return &KeySpec::to_material;
+  else if constexpr (std::is_same_v<Target, GeometryBlock>) return &KeySpec::to_block;
+  else return &KeySpec::to_probe;
+}
+
+// The key's value lands in what `access` returns of its target (a member, or a member's member).
+template <class Target, class Access>
+KeySpec lands_at(KeySpec k, Access access) {
+  k.*landing_member<Target>() = [access](Target& t, const KeyValue& v) {
+    auto& member = access(t);
+    member = value_as<std::remove_reference_t<decltype(member)>>(v);
+  };
+  return k;
+}
+template <class Target, class T>
+KeySpec lands(KeySpec k, T Target::*m) {
+  return lands_at<Target>(std::move(k), [m](Target& t) -> T& { return t.*m; });
+}
+
+// A key with choices lands as the value of its choice: `values` in the order of k.choices.
+template <class Target, class E, class Access>
+KeySpec one_of_at(KeySpec k, std::initializer_list<E> choice_values, Access access) {
+  std::vector<E> values(choice_values);
+  if (values.size() != k.choices.size()) throw std::logic_error("schema: " + k.path + " has a value per choice");
+  k.*landing_member<Target>() = [access, values, names = k.choices](Target& t, const KeyValue& v) {
+    const std::string& name = std::get<std::string>(v);
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == name) {
+        access(t) = values[i];
+        return;
+      }
+    throw std::logic_error("schema: \"" + name + "\" is not a choice");
+  };
+  return k;
+}
+template <class Target, class E>
+KeySpec one_of(KeySpec k, std::initializer_list<E> values, E Target::*m) {
+  return one_of_at<Target>(std::move(k), values, [m](Target& t) -> E& { return t.*m; });
+}
+
+// The key's default, one constant (a Real key's integer literal is taken as a number).
+KeySpec defaults_to(KeySpec k, KeyValue v) {
+  if (k.type == ValueType::Real)
+    if (const auto* i = std::get_if<long long>(&v)) v = static_cast<double>(*i);
+  k.default_value = std::move(v);
+  return k;
+}
+// Another key's default, declared earlier ([[materials]] take [fluid]'s).
+KeyValue default_of(const std::vector<KeySpec>& s, const std::string& path) {
+  for (const auto& k : s)
+    if (k.path == path) return k.default_value;
+  throw std::logic_error("schema: no key " + path + " before this one");
+}
 
 KeySpec key(std::string path, ValueType t, std::string def, std::string unit, std::string doc) {
   KeySpec k;
@@ -53,16 +142,16 @@ using VT = ValueType;
 std::vector<KeySpec> make_schema() {
   std::vector<KeySpec> s;
   // [case]
-  s.push_back(key("case.name", VT::String, "file name without .toml", "",
-                  "Name of the case; names the output series."));
-  s.push_back(key("case.description", VT::String, "", "", "Free text, printed by `seiche check`."));
-  s.push_back(required(range(key("case.dimension", VT::Integer, "", "-", "Space dimension: 2 or 3."), 2, 3)));
-  s.push_back(required(at_most(positive(key("case.end_time", VT::Real, "", "s", "Simulated time at which the run stops.")), 1e9)));
+  s.push_back(lands(key("case.name", VT::String, "file name without .toml", "",
+                  "Name of the case; names the output series."), &CaseSpec::name));
+  s.push_back(lands(defaults_to(key("case.description", VT::String, "", "", "Free text, printed by `seiche check`."), std::string()), &CaseSpec::description));
+  s.push_back(lands(required(range(key("case.dimension", VT::Integer, "", "-", "Space dimension: 2 or 3."), 2, 3)), &CaseSpec::dim));
+  s.push_back(lands(required(at_most(positive(key("case.end_time", VT::Real, "", "s", "Simulated time at which the run stops.")), 1e9)), &CaseSpec::end_time));
   // [fluid]
-  s.push_back(key("fluid.name", VT::String, "water", "",
+  s.push_back(lands(defaults_to(key("fluid.name", VT::String, "", "",
                   "Name of the [fluid] material, material 0 of the material table: a geometry block names it with "
-                  "`material` (the default of every block)."));
-  s.push_back(at_most(positive(key("fluid.density", VT::Real, "1000", "kg/m^3", "Reference density rho0 of the state equation.")), 1e5));
+                  "`material` (the default of every block)."), std::string("water")), &CaseSpec::fluid_name));
+  s.push_back(lands(defaults_to(at_most(positive(key("fluid.density", VT::Real, "", "kg/m^3", "Reference density rho0 of the state equation.")), 1e5), 1000.0), &CaseSpec::rho0));
   s.push_back(range(key("fluid.sound_speed", VT::Real, "10 x fluid.max_speed", "m/s",
                         "Numerical speed of sound c0. Give it, or give fluid.max_speed."), 1e-3, 1e6));
   s.push_back(range(key("fluid.max_speed", VT::Real, "", "m/s",
@@ -70,27 +159,27 @@ std::vector<KeySpec> make_schema() {
                            "For a dam break of height H: 2 sqrt(g H), the front speed of the shallow-water (Ritter) solution, "
                            "the fastest water of the collapse (sqrt(2 g H), a fall from H, is 30 % lower and would let the front "
                            "reach Mach 0.14); for still water of depth H: sqrt(2 g H)."), 1e-4, 1e5));
-  s.push_back(range(key("fluid.gamma", VT::Real, "7", "-", "Exponent gamma of the Tait state equation (seed eq. 13)."), 1, 10));
-  s.push_back(range(key("fluid.background_pressure", VT::Real, "0", "Pa",
-                        "Background pressure p_b added by the state equation: p = B[(rho/rho0)^gamma - 1] + p_b."), -1e10, 1e10));
-  s.push_back(choices(key("fluid.viscosity", VT::String, "`artificial` (wcsph), `none` (riemann), `laminar` (isph)", "",
+  s.push_back(lands(defaults_to(range(key("fluid.gamma", VT::Real, "", "-", "Exponent gamma of the Tait state equation (seed eq. 13)."), 1, 10), 7.0), &CaseSpec::gamma));
+  s.push_back(lands(defaults_to(range(key("fluid.background_pressure", VT::Real, "", "Pa",
+                        "Background pressure p_b added by the state equation: p = B[(rho/rho0)^gamma - 1] + p_b."), -1e10, 1e10), 0.0), &CaseSpec::p_background));
+  s.push_back(one_of(choices(key("fluid.viscosity", VT::String, "`artificial` (wcsph), `none` (riemann), `laminar` (isph)", "",
                           "Viscosity model: `artificial` (Monaghan 1992), `laminar` (Morris et al. 1997, seed eq. 10) or `none`. "
                           "Riemann SPH needs none (its solver dissipates) but takes either on top. ISPH takes any: its `artificial` is "
                           "WCSPH's pair term in the predictor, with c0 as the speed scale of the dissipation only (laminar "
                           "equivalent alpha c0 h / (2 (D + 2)), which vanishes with h)."),
-                      {"artificial", "laminar", "none"}));
-  s.push_back(nonnegative(key("fluid.alpha", VT::Real, "0.01", "-",
-                              "Coefficient alpha of the artificial viscosity.")));
+                      {"artificial", "laminar", "none"}), {ViscosityKind::Artificial, ViscosityKind::Laminar, ViscosityKind::None}, &CaseSpec::viscosity));
+  s.push_back(lands(defaults_to(nonnegative(key("fluid.alpha", VT::Real, "", "-",
+                              "Coefficient alpha of the artificial viscosity.")), 0.01), &CaseSpec::alpha));
   s.back().at_most = 10.0;
-  s.push_back(nonnegative(key("fluid.kinematic_viscosity", VT::Real, "1e-6", "m^2/s",
-                              "Kinematic viscosity nu of the laminar model.")));
+  s.push_back(lands(defaults_to(nonnegative(key("fluid.kinematic_viscosity", VT::Real, "", "m^2/s",
+                              "Kinematic viscosity nu of the laminar model.")), 1e-6), &CaseSpec::nu));
   s.back().at_most = 1e3;
-  s.push_back(choices(key("fluid.viscosity_correction", VT::String, "none", "",
+  s.push_back(one_of(defaults_to(choices(key("fluid.viscosity_correction", VT::String, "", "",
                           "Laminar model: `lattice` divides the Morris operator by its lattice moment M (kernel, h/dp, "
                           "dimension; physics/viscosity_laminar.hpp), which eta^2 = 0.01 h^2 and the kernel's discrete "
                           "moments make 0.981 for Wendland C4 at h = 2 dp: the viscosity is then nu, not 1.9 % less at "
                           "every resolution. `none`: the operator as published."),
-                      {"none", "lattice"}));
+                      {"none", "lattice"}), std::string("none")), {false, true}, &CaseSpec::viscosity_lattice_correction));
   // [[materials]]
   s.push_back(key("materials", VT::TableArray, "", "",
                   "Further materials, e.g. a second fluid: each table one row of the material table after [fluid] "
@@ -101,243 +190,243 @@ std::vector<KeySpec> make_schema() {
                   "particles of one material only. The viscosity model and its correction (fluid.viscosity, "
                   "fluid.viscosity_correction) are [fluid]'s for every material. WCSPH and Riemann SPH; ISPH and "
                   "particle shifting take one material."));
-  s.push_back(required(key("materials[].name", VT::String, "", "",
+  s.push_back(lands(required(key("materials[].name", VT::String, "", "",
                            "Name by which geometry blocks take this material (`geometry[].material`); unlike every "
-                           "other material's and fluid.name.")));
-  s.push_back(at_most(positive(key("materials[].density", VT::Real, "1000", "kg/m^3",
-                                   "Reference density rho0 of the material's state equation.")), 1e5));
+                           "other material's and fluid.name.")), &MaterialSpec::name));
+  s.push_back(lands(defaults_to(at_most(positive(key("materials[].density", VT::Real, "", "kg/m^3",
+                                   "Reference density rho0 of the material's state equation.")), 1e5), default_of(s, "fluid.density")), &MaterialSpec::rho0));
   s.push_back(range(key("materials[].sound_speed", VT::Real, "10 x max_speed", "m/s",
                         "Numerical speed of sound c0 of the material. Give it, or give max_speed. The time step "
                         "follows the largest c0 of the materials."), 1e-3, 1e6));
   s.push_back(range(key("materials[].max_speed", VT::Real, "", "m/s",
                         "Largest flow speed expected in the material; sets its c0 = 10 x max_speed."), 1e-4, 1e5));
-  s.push_back(range(key("materials[].gamma", VT::Real, "7", "-", "Exponent gamma of the material's Tait state equation."), 1, 10));
-  s.push_back(range(key("materials[].background_pressure", VT::Real, "0", "Pa",
+  s.push_back(lands(defaults_to(range(key("materials[].gamma", VT::Real, "", "-", "Exponent gamma of the material's Tait state equation."), 1, 10), default_of(s, "fluid.gamma")), &MaterialSpec::gamma));
+  s.push_back(lands(defaults_to(range(key("materials[].background_pressure", VT::Real, "", "Pa",
                         "Background pressure p_b of the material's state equation; the free surface of a column "
-                        "starts at that of its top layer's material."), -1e10, 1e10));
-  s.push_back(nonnegative(key("materials[].alpha", VT::Real, "0.01", "-",
+                        "starts at that of its top layer's material."), -1e10, 1e10), default_of(s, "fluid.background_pressure")), &MaterialSpec::p_background));
+  s.push_back(lands(defaults_to(nonnegative(key("materials[].alpha", VT::Real, "", "-",
                               "Coefficient alpha of the artificial viscosity (a pair of two materials takes the "
-                              "mean of their alpha and the mean of their c0).")));
+                              "mean of their alpha and the mean of their c0).")), default_of(s, "fluid.alpha")), &MaterialSpec::alpha));
   s.back().at_most = 10.0;
-  s.push_back(nonnegative(key("materials[].kinematic_viscosity", VT::Real, "1e-6", "m^2/s",
-                              "Kinematic viscosity nu of the laminar model (mu = rho nu on each side of a pair).")));
+  s.push_back(lands(defaults_to(nonnegative(key("materials[].kinematic_viscosity", VT::Real, "", "m^2/s",
+                              "Kinematic viscosity nu of the laminar model (mu = rho nu on each side of a pair).")), default_of(s, "fluid.kinematic_viscosity")), &MaterialSpec::nu));
   s.back().at_most = 1e3;
   // [physics]
   s.push_back(range(per_dim(key("physics.gravity", VT::RealArray, "[0, -9.81] in 2-D, [0, 0, -9.81] in 3-D", "m/s^2",
                                 "Body force per unit mass.")), -1e4, 1e4));
   // [sph]
-  s.push_back(required(at_most(positive(key("sph.dp", VT::Real, "", "m", "Initial particle spacing: the lattice on which geometry is filled.")), 1e4)));
-  s.push_back(choices(key("sph.kernel", VT::String, "wendland_c2", "",
+  s.push_back(lands(required(at_most(positive(key("sph.dp", VT::Real, "", "m", "Initial particle spacing: the lattice on which geometry is filled.")), 1e4)), &CaseSpec::dp));
+  s.push_back(one_of(defaults_to(choices(key("sph.kernel", VT::String, "", "",
                           "Smoothing kernel: `wendland_c2`, `wendland_c4` (support 2h), `cubic_spline` (2h), `quintic_spline` (3h)."),
-                      {"wendland_c2", "wendland_c4", "cubic_spline", "quintic_spline"}));
-  s.push_back(range(key("sph.h_over_dp", VT::Real, "1.5", "-", "Smoothing length h as a multiple of dp."), 0.5, 4));
-  s.push_back(choices(key("sph.density", VT::String, "continuity", "",
+                      {"wendland_c2", "wendland_c4", "cubic_spline", "quintic_spline"}), std::string("wendland_c2")), {KernelKind::WendlandC2, KernelKind::WendlandC4, KernelKind::CubicSpline, KernelKind::QuinticSpline}, &CaseSpec::kernel));
+  s.push_back(lands(defaults_to(range(key("sph.h_over_dp", VT::Real, "", "-", "Smoothing length h as a multiple of dp."), 0.5, 4), 1.5), &CaseSpec::h_over_dp));
+  s.push_back(one_of(defaults_to(choices(key("sph.density", VT::String, "", "",
                           "How density evolves: `continuity` (seed eq. 12c) or `summation` (seed eq. 3)."),
-                      {"continuity", "summation"}));
-  s.push_back(choices(key("sph.density_diffusion", VT::String, "`fourtakas` (wcsph), `none` (riemann, isph)", "",
+                      {"continuity", "summation"}), std::string("continuity")), {DensityKind::Continuity, DensityKind::Summation}, &CaseSpec::density));
+  s.push_back(one_of(choices(key("sph.density_diffusion", VT::String, "`fourtakas` (wcsph), `none` (riemann, isph)", "",
                           "Density diffusion term (seed eq. 19): `molteni` (Molteni & Colagrossi 2009), `antuono` "
                           "(Antuono et al. 2012, renormalised gradient), `fourtakas` (Fourtakas et al. 2019, hydrostatic part removed) or `none`. "
                           "WCSPH only: Riemann SPH diffuses density through its solver, ISPH keeps it constant."),
-                      {"none", "molteni", "antuono", "fourtakas"}));
-  s.push_back(range(key("sph.delta", VT::Real, "0.1", "-", "Coefficient delta of the density diffusion term."), 0, 1));
-  s.push_back(nonnegative(key("sph.density_filter_every", VT::Integer, "0", "steps",
-                              "Apply the Shepard density filter (seed eq. 18) every N steps; 0 turns it off.")));
+                      {"none", "molteni", "antuono", "fourtakas"}), {DiffusionKind::None, DiffusionKind::Molteni, DiffusionKind::Antuono, DiffusionKind::Fourtakas}, &CaseSpec::diffusion));
+  s.push_back(lands(defaults_to(range(key("sph.delta", VT::Real, "", "-", "Coefficient delta of the density diffusion term."), 0, 1), 0.1), &CaseSpec::delta));
+  s.push_back(lands(defaults_to(nonnegative(key("sph.density_filter_every", VT::Integer, "", "steps",
+                              "Apply the Shepard density filter (seed eq. 18) every N steps; 0 turns it off.")), 0LL), &CaseSpec::filter_every));
   s.back().at_most = 1e9;
-  s.push_back(choices(key("sph.scheme", VT::String, "wcsph", "",
+  s.push_back(one_of(defaults_to(choices(key("sph.scheme", VT::String, "", "",
                           "Formulation: `wcsph` (weakly compressible SPH, seed eqs. 11-13), `riemann` (weakly compressible with "
                           "the pressure and velocity of each pair from a Riemann solver, seed eqs. 20-21; Zhang, Hu & Adams 2017) "
                           "or `isph` (incompressible SPH, projection method, seed eqs. 22-23; Cummins & Rudman 1999, Lind et al. 2012)."),
-                      {"wcsph", "riemann", "isph"}));
-  s.push_back(choices(key("sph.riemann_solver", VT::String, "zhang_limited", "",
+                      {"wcsph", "riemann", "isph"}), std::string("wcsph")), {SchemeKind::Wcsph, SchemeKind::Riemann, SchemeKind::Isph}, &CaseSpec::scheme));
+  s.push_back(one_of(defaults_to(choices(key("sph.riemann_solver", VT::String, "", "",
                           "Riemann SPH: `zhang_limited` (linearised acoustic solver with the low-dissipation limiter of "
                           "Zhang, Hu & Adams 2017, J. Comput. Phys. 335:605) or `parshikov_medin` (acoustic contact solution "
                           "with each side's impedance rho c, Parshikov & Medin 2002, J. Comput. Phys. 180:358)."),
-                      {"zhang_limited", "parshikov_medin"}));
-  s.push_back(nonnegative(key("sph.riemann_eta", VT::Real, "3", "-",
+                      {"zhang_limited", "parshikov_medin"}), std::string("zhang_limited")), {RiemannSolverKind::ZhangLimited, RiemannSolverKind::ParshikovMedin}, &CaseSpec::riemann_solver));
+  s.push_back(lands(defaults_to(nonnegative(key("sph.riemann_eta", VT::Real, "", "-",
                               "Riemann SPH, `zhang_limited`: eta of the limiter beta = min(eta max(U_L - U_R, 0), c0) "
-                              "(Zhang et al. 2017, eq. 11); 0 removes the dissipation.")));
-  s.push_back(key("sph.riemann_hydrostatic_correction", VT::Boolean, "false", "",
+                              "(Zhang et al. 2017, eq. 11); 0 removes the dissipation.")), 3.0), &CaseSpec::riemann_eta));
+  s.push_back(lands(defaults_to(key("sph.riemann_hydrostatic_correction", VT::Boolean, "", "",
                   "Riemann SPH: take the pressure jump P_L - P_R of the star velocity U* (the solver's density "
                   "diffusion) without its hydrostatic part rho0 g.(x_a - x_b), as Fourtakas et al. (2019) do for "
                   "delta-SPH's diffusion. In still water the whole jump is hydrostatic and, where the kernel "
                   "is cut by the free surface, its sum drives a slow flow that the low-dissipation solver does not "
                   "damp (docs/formulations.md). Zero without gravity. false: the solver as Zhang et al. (2017) "
-                  "publish it."));
+                  "publish it."), false), &CaseSpec::riemann_hydrostatic_correction));
   // [isph]
-  s.push_back(choices(key("isph.solver", VT::String, "bicgstab", "",
+  s.push_back(one_of_at<CaseSpec>(defaults_to(choices(key("isph.solver", VT::String, "", "",
                           "Krylov solver of the pressure Poisson equation (seed eq. 22c): `bicgstab` (Eigen's BiCGSTAB) or `gmres` (restarted GMRES)."),
-                      {"bicgstab", "gmres"}));
-  s.push_back(choices(key("isph.preconditioner", VT::String, "ilut", "",
+                      {"bicgstab", "gmres"}), std::string("bicgstab")), {LinearSolverKind::BiCGSTAB, LinearSolverKind::GMRES}, [](CaseSpec& t) -> auto& { return t.pressure_solver.solver; }));
+  s.push_back(one_of_at<CaseSpec>(defaults_to(choices(key("isph.preconditioner", VT::String, "", "",
                           "Preconditioner: `ilut` (incomplete LU with threshold, Saad 1994; its factorisation and triangular solves run on one "
                           "thread) or `jacobi` (diagonal: more iterations, each on every thread; in 2-D on 2 threads the faster of "
                           "the two, but BiCGSTAB with it broke down in the cavity at L/dp = 50, docs/performance.md)."),
-                      {"ilut", "jacobi"}));
-  s.push_back(choices(key("isph.laplacian", VT::String, "consistent", "",
+                      {"ilut", "jacobi"}), std::string("ilut")), {PreconditionerKind::IncompleteLU, PreconditionerKind::Jacobi}, [](CaseSpec& t) -> auto& { return t.pressure_solver.preconditioner; }));
+  s.push_back(one_of(defaults_to(choices(key("isph.laplacian", VT::String, "", "",
                           "Laplacian of the pressure Poisson equation: `morris` (seed eq. 10 as it stands) or `consistent` "
                           "(seed eq. 10 minus its linear part by the renormalised gradient, exact for linear fields where the "
                           "support is cut, at the free surface; Schwaiger 2008, Fatehi & Manzari 2011). With `morris` a "
                           "hydrostatic column's top layers drift (docs/formulations.md)."),
-                      {"consistent", "morris"}));
-  s.push_back(choices(key("isph.surface_condition", VT::String, "dirichlet", "",
+                      {"consistent", "morris"}), std::string("consistent")), {PpeLaplacian::Consistent, PpeLaplacian::Morris}, &CaseSpec::ppe_laplacian));
+  s.push_back(one_of(defaults_to(choices(key("isph.surface_condition", VT::String, "", "",
                           "The free surface of the pressure equation: `dirichlet` (p = 0 on the particles the free-surface "
                           "criterion flags, Lind et al. 2012) or `missing_volume` (every fluid particle an unknown, the part "
                           "of its support that no particle fills taken as air at p = 0, and no divergence source on the "
                           "flagged particles: a particle flagged inside the water takes about its neighbours' pressure instead "
                           "of being a p = 0 pocket; docs/formulations.md)."),
-                      {"dirichlet", "missing_volume"}));
-  s.push_back(key("isph.gradient_min_eigenvalue", VT::Real, "0", "-",
+                      {"dirichlet", "missing_volume"}), std::string("dirichlet")), {PpeSurface::Dirichlet, PpeSurface::MissingVolume}, &CaseSpec::ppe_surface));
+  s.push_back(lands(defaults_to(key("isph.gradient_min_eigenvalue", VT::Real, "", "-",
                   "The correction step's pressure gradient is renormalised (Bonet & Lok 1999) only where the smallest "
                   "eigenvalue of the renormalisation matrix is at least this, and taken as it stands elsewhere: 1 inside "
                   "the water, about 0.5 on a straight surface's top layer, less on a thin jet, a splash or a particle "
                   "that left the water, where the renormalisation multiplies the gradient by its inverse. 0: "
-                  "renormalised everywhere (docs/formulations.md measures 0.1, 0.25 and 0.5 on the dam break)."));
+                  "renormalised everywhere (docs/formulations.md measures 0.1, 0.25 and 0.5 on the dam break)."), 0.0), &CaseSpec::isph_gradient_min_eigenvalue));
   s.back().at_least = 0.0;
   s.back().at_most = 0.99;
-  s.push_back(choices(key("isph.position_update", VT::String, "average", "",
+  s.push_back(one_of(defaults_to(choices(key("isph.position_update", VT::String, "", "",
                           "The position at the end of a step: `average` (seed eq. 22e, r^{n+1} = r^n + dt (u^n + u^{n+1}) / 2) "
                           "or `corrected` (r^{n+1} = r^n + dt u^{n+1}, the corrected, divergence-free velocity alone; on the "
                           "dam break it carries ISPH further, docs/formulations.md)."),
-                      {"average", "corrected"}));
-  s.push_back(key("isph.tolerance", VT::Real, "1e-6", "-",
-                  "Relative residual |A p - b| / |b| at which the pressure solve stops."));
+                      {"average", "corrected"}), std::string("average")), {IsphPositionUpdate::Average, IsphPositionUpdate::Corrected}, &CaseSpec::isph_position_update));
+  s.push_back(lands_at<CaseSpec>(defaults_to(key("isph.tolerance", VT::Real, "", "-",
+                  "Relative residual |A p - b| / |b| at which the pressure solve stops."), 1e-6), [](CaseSpec& t) -> auto& { return t.pressure_solver.tolerance; }));
   s.back().greater_than = 0.0;
   s.back().at_most = 0.1;
-  s.push_back(key("isph.max_iterations", VT::Integer, "1000", "-",
-                  "Iterations after which a solve counts as failed (isph.retry; when the last retry fails too, the run stops with the step, residual and iterations, and the last checkpoint is kept)."));
+  s.push_back(lands_at<CaseSpec>(defaults_to(key("isph.max_iterations", VT::Integer, "", "-",
+                  "Iterations after which a solve counts as failed (isph.retry; when the last retry fails too, the run stops with the step, residual and iterations, and the last checkpoint is kept)."), 1000LL), [](CaseSpec& t) -> auto& { return t.pressure_solver.max_iterations; }));
   s.back().at_least = 1.0;
   s.back().at_most = 1e7;
-  s.push_back(key("isph.guard_limit", VT::Boolean, "false", "",
+  s.push_back(lands(defaults_to(key("isph.guard_limit", VT::Boolean, "", "",
                   "With walls.guard = \"lennard_jones\": the guard's velocity change over a step is at most 2 |u| + "
                   "sqrt(D), an elastic bounce's, so that a particle that enters its range within one of ISPH's long "
-                  "steps is not thrown out at many times its speed (docs/formulations.md)."));
-  s.push_back(key("isph.retry", VT::Boolean, "true", "",
+                  "steps is not thrown out at many times its speed (docs/formulations.md)."), false), &CaseSpec::isph_guard_limit));
+  s.push_back(lands_at<CaseSpec>(defaults_to(key("isph.retry", VT::Boolean, "", "",
                   "A solve that does not converge within isph.max_iterations, or whose BiCGSTAB breaks down, is solved "
                   "again from the same initial guess with the settings not in use, one change at a time: the incomplete LU "
                   "(its default drop tolerance and fill) in place of Jacobi, then GMRES in place of BiCGSTAB. Each step's "
-                  "retries are counted in probes/solver.csv. false: the first failure stops the run."));
-  s.push_back(range(key("isph.gmres_restart", VT::Integer, "30", "-", "GMRES: Krylov vectors kept before a restart."), 1, 1e4));
-  s.push_back(key("isph.ilut_drop_tolerance", VT::Real, "1e-4", "-",
+                  "retries are counted in probes/solver.csv. false: the first failure stops the run."), true), [](CaseSpec& t) -> auto& { return t.pressure_solver.retry; }));
+  s.push_back(lands_at<CaseSpec>(defaults_to(range(key("isph.gmres_restart", VT::Integer, "", "-", "GMRES: Krylov vectors kept before a restart."), 1, 1e4), 30LL), [](CaseSpec& t) -> auto& { return t.pressure_solver.gmres_restart; }));
+  s.push_back(lands_at<CaseSpec>(defaults_to(key("isph.ilut_drop_tolerance", VT::Real, "", "-",
                   "ILUT: entries of the factors smaller than this times their row's norm are dropped. Smaller: a "
-                  "closer factorisation, fewer iterations, more time per step (docs/performance.md)."));
+                  "closer factorisation, fewer iterations, more time per step (docs/performance.md)."), 1e-4), [](CaseSpec& t) -> auto& { return t.pressure_solver.ilut_drop_tolerance; }));
   s.back().greater_than = 0.0;
   s.back().at_most = 0.5;
-  s.push_back(key("isph.ilut_fill_factor", VT::Integer, "10", "-",
-                  "ILUT: the most nonzeros each row of L and of U keeps, as a multiple of the matrix row's."));
+  s.push_back(lands_at<CaseSpec>(defaults_to(key("isph.ilut_fill_factor", VT::Integer, "", "-",
+                  "ILUT: the most nonzeros each row of L and of U keeps, as a multiple of the matrix row's."), 10LL), [](CaseSpec& t) -> auto& { return t.pressure_solver.ilut_fill_factor; }));
   s.back().at_least = 1.0;
   s.back().at_most = 1000.0;
   // [free_surface]
-  s.push_back(choices(key("free_surface.criterion", VT::String, "divergence", "",
+  s.push_back(one_of(defaults_to(choices(key("free_surface.criterion", VT::String, "", "",
                           "How ISPH and shifting find free-surface particles: `divergence` (div r below the threshold, Lind et al. 2012) "
                           "or `eigenvalue` (smallest eigenvalue of the renormalisation matrix below the threshold, Doring 2005; "
                           "the first step of Marrone et al. 2010) or `marrone` (Marrone et al. 2010 in full: the eigenvalue, and "
                           "between 0.2 and the threshold a scan of the region along the surface normal for neighbours, walls "
                           "included)."),
-                      {"divergence", "eigenvalue", "marrone"}));
-  s.push_back(positive(key("free_surface.threshold", VT::Real, "1.5 (2-D) or 2.4 (3-D) for `divergence`, 0.75 for `eigenvalue` and `marrone`", "-",
+                      {"divergence", "eigenvalue", "marrone"}), std::string("divergence")), {FreeSurfaceCriterion::Divergence, FreeSurfaceCriterion::Eigenvalue, FreeSurfaceCriterion::Marrone}, &CaseSpec::free_surface_criterion));
+  s.push_back(lands(positive(key("free_surface.threshold", VT::Real, "1.5 (2-D) or 2.4 (3-D) for `divergence`, 0.75 for `eigenvalue` and `marrone`", "-",
                            "A fluid particle is at the free surface where its indicator is below this (inside the fluid div r = D, lambda = 1; "
-                           "on a lattice's top layer at h = 1.5 dp about 1.24 (2-D) or 2.0 (3-D), and 0.5).")));
+                           "on a lattice's top layer at h = 1.5 dp about 1.24 (2-D) or 2.0 (3-D), and 0.5).")), &CaseSpec::free_surface_threshold));
   // [shifting]
-  s.push_back(choices(key("shifting.model", VT::String, "none", "",
+  s.push_back(one_of(defaults_to(choices(key("shifting.model", VT::String, "", "",
                           "Particle shifting after each step: `none` or `lind` (Fickian shifting of Lind et al. 2012, seed eq. 24, "
                           "delta r = -D grad C, no shift across the free surface; velocity and density follow by a Taylor correction). "
                           "With wcsph, riemann and isph."),
-                      {"none", "lind"}));
-  s.push_back(range(key("shifting.coefficient", VT::Real, "2", "-",
+                      {"none", "lind"}), std::string("none")), {ShiftingModel::None, ShiftingModel::Lind}, &CaseSpec::shifting));
+  s.push_back(lands(defaults_to(range(key("shifting.coefficient", VT::Real, "", "-",
                         "A in the diffusion coefficient D = A h |u| dt of the shift (Skillen et al. 2013; 1 to 6 is usual)."),
-                    0, 10));
+                    0, 10), 2.0), &CaseSpec::shifting_coefficient));
   // [time]
-  s.push_back(choices(key("time.integrator", VT::String, "symplectic", "",
+  s.push_back(one_of(defaults_to(choices(key("time.integrator", VT::String, "", "",
                           "Time integration: `symplectic` (position-Verlet predictor-corrector, two evaluations a step), "
                           "`leapfrog` (kick-drift-kick, seed eq. 14) or `verlet` (Monaghan 1992, Euler every N steps)."),
-                      {"symplectic", "leapfrog", "verlet"}));
-  s.push_back(key("time.cfl", VT::Real, "0.2 (wcsph, riemann), 0.05 (isph)", "-",
+                      {"symplectic", "leapfrog", "verlet"}), std::string("symplectic")), {IntegratorKind::Symplectic, IntegratorKind::Leapfrog, IntegratorKind::Verlet}, &CaseSpec::integrator));
+  s.push_back(lands(key("time.cfl", VT::Real, "0.2 (wcsph, riemann), 0.05 (isph)", "-",
                   "CFL number of the adaptive time step (seed eq. 38). ISPH: C of dt = C h / |u|max, smaller by default: "
                   "larger values leave the Taylor-Green vortex unstable or its decay too slow (`seiche validate "
-                  "taylor_green`, the variants of its ISPH section; docs/formulations.md)."));
+                  "taylor_green`, the variants of its ISPH section; docs/formulations.md)."), &CaseSpec::cfl));
   s.back().greater_than = 0.0;
   s.back().at_most = 1.0;
-  s.push_back(range(key("time.verlet_euler_every", VT::Integer, "40", "steps", "Verlet: take an Euler step every N steps."), 1, 1e9));
-  s.push_back(at_most(positive(key("time.dt_max", VT::Real, "no limit", "s", "Upper bound of the time step.")), 1e9));
-  s.push_back(key("time.compensated_sums", VT::Boolean, "false", "",
+  s.push_back(lands(defaults_to(range(key("time.verlet_euler_every", VT::Integer, "", "steps", "Verlet: take an Euler step every N steps."), 1, 1e9), 40LL), &CaseSpec::verlet_euler_every));
+  s.push_back(lands(at_most(positive(key("time.dt_max", VT::Real, "no limit", "s", "Upper bound of the time step.")), 1e9), &CaseSpec::dt_max));
+  s.push_back(lands(defaults_to(key("time.compensated_sums", VT::Boolean, "", "",
                   "WCSPH and Riemann SPH: each density and position update a compensated (Kahan) sum, so that "
                   "a slow flow's increments below half a unit in the last place (in single precision 3e-5 kg/m^3 "
                   "of a density of 1000, 3e-8 m of a position of 0.5 m) add up instead of being rounded away; "
-                  "1 + D more numbers per particle (2 + D with Verlet)."));
+                  "1 + D more numbers per particle (2 + D with Verlet)."), false), &CaseSpec::compensated_sums));
   // [walls]
-  s.push_back(choices(key("walls.model", VT::String, "adami", "",
+  s.push_back(one_of(defaults_to(choices(key("walls.model", VT::String, "", "",
                           "Wall condition for wall particles: `adami` (dummy particles, Adami et al. 2012), "
                           "`dynamic` (dynamic boundary particles, Crespo et al. 2007) or `repulsive` (boundary "
                           "particles that only push the fluid, Monaghan & Kajtar 2009; WCSPH and Riemann SPH, "
                           "continuity density)."),
-                      {"adami", "dynamic", "repulsive"}));
-  s.push_back(choices(key("walls.slip", VT::String, "no_slip", "",
+                      {"adami", "dynamic", "repulsive"}), std::string("adami")), {WallKind::Adami, WallKind::Dynamic, WallKind::Repulsive}, &CaseSpec::walls));
+  s.push_back(one_of(defaults_to(choices(key("walls.slip", VT::String, "", "",
                           "`no_slip` or `free_slip` (walls exert no viscous force)."),
-                      {"no_slip", "free_slip"}));
-  s.push_back(choices(key("walls.ghost_velocity", VT::String, "mean", "",
+                      {"no_slip", "free_slip"}), std::string("no_slip")), {true, false}, &CaseSpec::no_slip));
+  s.push_back(one_of(defaults_to(choices(key("walls.ghost_velocity", VT::String, "", "",
                           "No-slip `adami` walls: the velocity a wall particle shows the viscous term. `mean`: twice "
                           "the wall's velocity minus the fluid's kernel-weighted mean (Adami et al. 2012, eq. 22-23); "
                           "`extrapolated`: the linear profile through the wall's velocity at the wall surface and the "
                           "fluid's mean at its centroid, read at the wall particle's depth (Morris et al. 1997's "
                           "extrapolation across the wall)."),
-                      {"mean", "extrapolated"}));
-  s.push_back(positive(key("walls.repulsion_k", VT::Real, "sound_speed^2 / 400 (fluid.max_speed^2 / 4)", "m^2/s^2",
+                      {"mean", "extrapolated"}), std::string("mean")), {GhostVelocity::Mean, GhostVelocity::Extrapolated}, &CaseSpec::ghost_velocity));
+  s.push_back(lands(positive(key("walls.repulsion_k", VT::Real, "sound_speed^2 / 400 (fluid.max_speed^2 / 4)", "m^2/s^2",
                            "`repulsive` walls: K of Monaghan & Kajtar (2009), eq. 3.1, the strength of the wall "
                            "force (they take g D for still water of depth D). The wall's push is bounded (about "
                            "5.6 K / dp against a straight wall), so with K too small the fluid passes through where "
                            "it presses hard; with K larger the fluid keeps a wider gap from the wall and is thrown "
                            "off it at the start. The default, g H / 2 for max_speed = sqrt(2 g H), is the middle of "
-                           "the range that held the still tank and the dam break (docs/boundaries.md).")));
-  s.push_back(key("walls.repulsion_beta", VT::Integer, "2", "-",
+                           "the range that held the still tank and the dam break (docs/boundaries.md).")), &CaseSpec::repulsion_k));
+  s.push_back(lands(defaults_to(key("walls.repulsion_beta", VT::Integer, "", "-",
                   "`repulsive` walls: beta of Monaghan & Kajtar (2009), the fluid's spacing dp over the wall "
                   "particles': each wall block becomes one layer of wall particles at spacing dp / beta along "
                   "its surface (solid blocks inside it, hollow ones on the fluid's side). At beta = 1 the "
-                  "force along a straight wall varies by 2 %, at 2 by 0.2 % (h = 2 dp)."));
+                  "force along a straight wall varies by 2 %, at 2 by 0.2 % (h = 2 dp)."), 2LL), &CaseSpec::repulsion_beta));
   s.back().at_least = 1.0;
   s.back().at_most = 16.0;
-  s.push_back(choices(key("walls.guard", VT::String, "none", "",
+  s.push_back(one_of(defaults_to(choices(key("walls.guard", VT::String, "", "",
                           "`adami` and `dynamic` walls: `lennard_jones` adds the short-range boundary force of "
                           "Monaghan (1994), D [(r0/r)^12 - (r0/r)^4] r / r^2 within r0 = 0.75 dp of each wall "
                           "particle, a guard against fluid passing into the wall; zero for fluid on its side of "
                           "the wall surface (at least dp from every wall particle on the lattice)."),
-                      {"none", "lennard_jones"}));
-  s.push_back(positive(key("walls.guard_strength", VT::Real, "sound_speed^2 / 100 (fluid.max_speed^2)", "m^2/s^2",
+                      {"none", "lennard_jones"}), std::string("none")), {false, true}, &CaseSpec::wall_guard));
+  s.push_back(lands(positive(key("walls.guard_strength", VT::Real, "sound_speed^2 / 100 (fluid.max_speed^2)", "m^2/s^2",
                            "With walls.guard = \"lennard_jones\": D of Monaghan (1994), the guard's strength (he "
-                           "takes it of the order of the square of the largest speed).")));
+                           "takes it of the order of the square of the largest speed).")), &CaseSpec::guard_strength));
   // [domain]
   s.push_back(per_dim(key("domain.min", VT::RealArray, "bounding box of the particles, grown by domain.margin", "m",
                           "Lower corner of the computational domain: it must hold every particle the geometry makes (an error names any outside); particles that leave it during the run are removed.")));
   s.push_back(per_dim(key("domain.max", VT::RealArray, "bounding box of the particles, grown by domain.margin", "m",
                           "Upper corner of the computational domain.")));
-  s.push_back(nonnegative(key("domain.margin", VT::Real, "0.1", "-",
-                              "When min/max are not given: growth of the particles' bounding box on each side, as a fraction of its size.")));
+  s.push_back(lands(defaults_to(nonnegative(key("domain.margin", VT::Real, "", "-",
+                              "When min/max are not given: growth of the particles' bounding box on each side, as a fraction of its size.")), 0.1), &CaseSpec::domain_margin));
   s.push_back(choices(key("domain.periodic", VT::StringArray, "[]", "",
                           "Periodic axes, e.g. [\"x\"]; domain.min and domain.max must then be given."),
                       {"x", "y", "z"}));
   // [[geometry]]
   s.push_back(key("geometry", VT::TableArray, "", "",
                   "Geometry blocks, filled in order on the lattice of spacing dp; later blocks override earlier ones where they overlap."));
-  s.push_back(required(choices(key("geometry[].shape", VT::String, "", "",
+  s.push_back(one_of(required(choices(key("geometry[].shape", VT::String, "", "",
                                    "`box`, `disc` (2-D), `sphere` (3-D) or `cylinder` (3-D)."),
-                               {"box", "disc", "sphere", "cylinder"})));
-  s.push_back(required(choices(key("geometry[].kind", VT::String, "", "",
+                               {"box", "disc", "sphere", "cylinder"})), {ShapeKind::Box, ShapeKind::Sphere, ShapeKind::Sphere, ShapeKind::Cylinder}, &GeometryBlock::shape));
+  s.push_back(one_of(required(choices(key("geometry[].kind", VT::String, "", "",
                                    "`fluid`, `wall` (wall particles) or `void` (removes what earlier blocks put there)."),
-                               {"fluid", "wall", "void"})));
+                               {"fluid", "wall", "void"})), {BlockKind::Fluid, BlockKind::Wall, BlockKind::Void}, &GeometryBlock::kind));
   s.push_back(per_dim(key("geometry[].min", VT::RealArray, "", "m", "Box: lower corner.")));
   s.push_back(per_dim(key("geometry[].max", VT::RealArray, "", "m", "Box: upper corner.")));
   s.push_back(per_dim(key("geometry[].center", VT::RealArray, "", "m", "Disc, sphere: centre.")));
-  s.push_back(positive(key("geometry[].radius", VT::Real, "", "m", "Disc, sphere, cylinder: radius.")));
+  s.push_back(lands(positive(key("geometry[].radius", VT::Real, "", "m", "Disc, sphere, cylinder: radius.")), &GeometryBlock::radius));
   s.push_back(per_dim(key("geometry[].start", VT::RealArray, "", "m", "Cylinder: centre of the first end face.")));
   s.push_back(per_dim(key("geometry[].end", VT::RealArray, "", "m", "Cylinder: centre of the second end face.")));
-  s.push_back(choices(key("geometry[].fill", VT::String, "solid", "",
+  s.push_back(one_of(defaults_to(choices(key("geometry[].fill", VT::String, "", "",
                           "`solid` fills the shape; `hollow` makes a shell of `layers` lattice layers."),
-                      {"solid", "hollow"}));
-  s.push_back(key("geometry[].layers", VT::Integer, "enough to cover the kernel support (ceil(support/dp))", "-",
-                  "Hollow blocks: shell thickness in lattice layers."));
+                      {"solid", "hollow"}), std::string("solid")), {Fill::Solid, Fill::Hollow}, &GeometryBlock::fill));
+  s.push_back(lands(key("geometry[].layers", VT::Integer, "enough to cover the kernel support (ceil(support/dp))", "-",
+                  "Hollow blocks: shell thickness in lattice layers."), &GeometryBlock::layers));
   s.back().at_least = 1.0;
   s.back().at_most = 1000.0;
-  s.push_back(choices(key("geometry[].side", VT::String, "outside", "",
+  s.push_back(one_of(defaults_to(choices(key("geometry[].side", VT::String, "", "",
                           "Hollow blocks: shell `outside` the surface (a container whose inner faces are the shape's faces) or `inside` it."),
-                      {"outside", "inside"}));
+                      {"outside", "inside"}), std::string("outside")), {Side::Outside, Side::Inside}, &GeometryBlock::side));
   s.push_back(choices(key("geometry[].open", VT::StringArray, "[]", "",
                           "Hollow blocks: faces left open, e.g. [\"+y\"] for a 2-D tank open at the top; cylinders: \"start\", \"end\"."),
                       {"-x", "+x", "-y", "+y", "-z", "+z", "start", "end"}));
@@ -352,66 +441,66 @@ std::vector<KeySpec> make_schema() {
                   "Fluid and wall blocks: the material of the block's particles, fluid.name or the name of one of "
                   "the [[materials]]: their reference density, state equation and viscosity coefficients. A wall's "
                   "density follows from its extrapolated pressure by its own material's state equation."));
-  s.push_back(key("geometry[].hydrostatic", VT::Boolean, "true (false when pressure is given)", "",
+  s.push_back(lands(key("geometry[].hydrostatic", VT::Boolean, "true (false when pressure is given)", "",
                   "Fluid blocks: start from hydrostatic pressure (density from the particle's material's state "
                   "equation): at each particle, the weight of the fluid above it in its vertical column of the "
                   "lattice, up to the free surface half a spacing above the column's top particle, each layer "
                   "with its own material's density, whichever block it belongs to (so layered blocks start "
                   "with the piecewise hydrostatic pressure, continuous from layer to layer). A gap in the "
                   "column (a wall, a void) ends it. With gravity along no axis, each block lies under its own "
-                  "highest particle."));
-  s.push_back(nonnegative(key("geometry[].jitter", VT::Real, "0", "dp",
+                  "highest particle."), &GeometryBlock::hydrostatic));
+  s.push_back(lands(defaults_to(nonnegative(key("geometry[].jitter", VT::Real, "", "dp",
                               "Fluid blocks: each particle is moved off its lattice site by a random amount of at most "
                               "jitter dp along each axis (uniform, the same for a given seed on every machine and thread "
                               "count). A tiny jitter (1e-6) measures how far a result depends on round-off: runs that differ "
                               "only in the seed differ as runs on different commits or compilers may (the cavity section of "
-                              "docs/validation.md measures its scatter so).")));
+                              "docs/validation.md measures its scatter so).")), 0.0), &GeometryBlock::jitter));
   s.back().at_most = 0.25;
-  s.push_back(range(key("geometry[].seed", VT::Integer, "1", "-", "Fluid blocks with a jitter: its random seed."), 0, 2147483647));
-  s.push_back(choices(key("geometry[].motion.type", VT::String, "none", "",
+  s.push_back(lands(defaults_to(range(key("geometry[].seed", VT::Integer, "", "-", "Fluid blocks with a jitter: its random seed."), 0, 2147483647), 1LL), &GeometryBlock::seed));
+  s.push_back(one_of_at<GeometryBlock>(defaults_to(choices(key("geometry[].motion.type", VT::String, "", "",
                           "Wall blocks: prescribed motion: `none`, `linear` (translation at constant velocity), `sinusoidal` "
                           "(d(t) = A [sin(2 pi f (t - t0) + phase) - sin(phase)]) or `sliding` (the wall stays in place but "
                           "its surface moves at `velocity`: a driven lid, a belt)."),
-                      {"none", "linear", "sinusoidal", "sliding"}));
+                      {"none", "linear", "sinusoidal", "sliding"}), std::string("none")), {MotionKind::None, MotionKind::Linear, MotionKind::Sinusoidal, MotionKind::Sliding}, [](GeometryBlock& t) -> auto& { return t.motion.kind; }));
   s.push_back(per_dim(key("geometry[].motion.velocity", VT::RealArray, "zero", "m/s", "Linear and sliding motion: velocity.")));
   s.push_back(per_dim(key("geometry[].motion.amplitude", VT::RealArray, "zero", "m", "Sinusoidal motion: amplitude vector A.")));
-  s.push_back(at_most(positive(key("geometry[].motion.frequency", VT::Real, "", "Hz", "Sinusoidal motion: frequency f.")), 1e6));
-  s.push_back(key("geometry[].motion.phase", VT::Real, "0", "rad", "Sinusoidal motion: phase."));
-  s.push_back(nonnegative(key("geometry[].motion.start", VT::Real, "0", "s", "Time t0 at which the motion starts.")));
+  s.push_back(lands_at<GeometryBlock>(at_most(positive(key("geometry[].motion.frequency", VT::Real, "", "Hz", "Sinusoidal motion: frequency f.")), 1e6), [](GeometryBlock& t) -> auto& { return t.motion.frequency; }));
+  s.push_back(lands_at<GeometryBlock>(defaults_to(key("geometry[].motion.phase", VT::Real, "", "rad", "Sinusoidal motion: phase."), 0.0), [](GeometryBlock& t) -> auto& { return t.motion.phase; }));
+  s.push_back(lands_at<GeometryBlock>(defaults_to(nonnegative(key("geometry[].motion.start", VT::Real, "", "s", "Time t0 at which the motion starts.")), 0.0), [](GeometryBlock& t) -> auto& { return t.motion.start; }));
   // [output]
-  s.push_back(key("output.directory", VT::String, "results/<case.name>", "",
-                  "Where frames, probes and checkpoints go (relative to the working directory). `seiche run -o` overrides it."));
-  s.push_back(positive(key("output.frame_interval", VT::Real, "end_time / 50", "s", "Simulated time between VTU frames.")));
-  s.push_back(positive(key("output.checkpoint_interval", VT::Real, "end_time / 10", "s",
-                           "Simulated time between checkpoints (one is also written at the end).")));
-  s.push_back(positive(key("output.log_interval", VT::Real, "10", "s (wall clock)",
-                           "Time between progress lines when the output is not a terminal.")));
+  s.push_back(lands(key("output.directory", VT::String, "results/<case.name>", "",
+                  "Where frames, probes and checkpoints go (relative to the working directory). `seiche run -o` overrides it."), &CaseSpec::output_dir));
+  s.push_back(lands(positive(key("output.frame_interval", VT::Real, "end_time / 50", "s", "Simulated time between VTU frames.")), &CaseSpec::frame_interval));
+  s.push_back(lands(positive(key("output.checkpoint_interval", VT::Real, "end_time / 10", "s",
+                           "Simulated time between checkpoints (one is also written at the end).")), &CaseSpec::checkpoint_interval));
+  s.push_back(lands(defaults_to(positive(key("output.log_interval", VT::Real, "", "s (wall clock)",
+                           "Time between progress lines when the output is not a terminal.")), 10.0), &CaseSpec::log_interval));
   // [probes]
-  s.push_back(positive(key("probes.interval", VT::Real, "output.frame_interval / 20", "s",
-                           "Simulated time between probe samples (all probes and the global series).")));
+  s.push_back(lands(positive(key("probes.interval", VT::Real, "output.frame_interval / 20", "s",
+                           "Simulated time between probe samples (all probes and the global series).")), &CaseSpec::probe_interval));
   s.push_back(key("probes.pressure", VT::TableArray, "", "",
                   "Pressure probes: Shepard-normalised kernel interpolation at a point; a point on a wall surface reads the wall pressure."));
-  s.push_back(required(key("probes.pressure[].name", VT::String, "", "", "Column name in probes/pressure.csv.")));
+  s.push_back(lands(required(key("probes.pressure[].name", VT::String, "", "", "Column name in probes/pressure.csv.")), &ProbeSpec::name));
   s.push_back(required(per_dim(key("probes.pressure[].position", VT::RealArray, "", "m", "Where the pressure is read."))));
-  s.push_back(choices(key("probes.pressure[].particles", VT::String, "all", "",
+  s.push_back(one_of(defaults_to(choices(key("probes.pressure[].particles", VT::String, "", "",
                           "Which particles the probe interpolates: `all`, fluid and wall particles (wall particles that carry a "
                           "pressure: `adami` and `dynamic` walls), so that a point on a wall surface reads the wall; `fluid`, the "
                           "fluid particles alone, as DualSPHysics' gauges read (for a point off the wall in front of `dynamic` "
                           "walls, whose pressure is a repulsion across their gap)."),
-                      {"all", "fluid"}));
+                      {"all", "fluid"}), std::string("all")), {false, true}, &ProbeSpec::fluid_only));
   s.push_back(key("probes.level", VT::TableArray, "", "",
                   "Water-level gauges: where the water's surface crosses a vertical line (along gravity), read as the "
                   "point where the fluid's kernel sum is 0.5 (`surface` says which crossing)."));
-  s.push_back(required(key("probes.level[].name", VT::String, "", "", "Column name in probes/level.csv.")));
+  s.push_back(lands(required(key("probes.level[].name", VT::String, "", "", "Column name in probes/level.csv.")), &ProbeSpec::name));
   s.push_back(required(per_dim(key("probes.level[].position", VT::RealArray, "", "m",
                                    "A point on the gauge's vertical line (its height is ignored)."))));
-  s.push_back(choices(key("probes.level[].surface", VT::String, "highest", "",
+  s.push_back(one_of(defaults_to(choices(key("probes.level[].surface", VT::String, "", "",
                           "Which crossing the gauge reports where the line meets water more than once (a jet or an "
                           "overturning wave above the layer on the floor): `highest`, the highest point where the kernel "
                           "sum reaches 0.5 (the top of anything wet on the line); `floor_layer`, the top of the water "
                           "resting on the floor: scanning up from the bottom of the domain, the first point where the sum "
                           "falls back below 0.5 (what DualSPHysics' GaugeSwl reports)."),
-                      {"highest", "floor_layer"}));
+                      {"highest", "floor_layer"}), std::string("highest")), {LevelSurface::Highest, LevelSurface::FloorLayer}, &ProbeSpec::surface));
   return s;
 }
 
@@ -449,6 +538,21 @@ bool is_table_path(const std::string& spec_path) {
     if (k.path.compare(0, prefix.size(), prefix) == 0) return true;
   return false;
 }
+
+namespace {
+template <class Target>
+void apply_defaults(Target& t) {
+  for (const auto& k : case_schema()) {
+    const auto& land = k.landing(static_cast<const Target*>(nullptr));
+    if (land && !std::holds_alternative<std::monostate>(k.default_value)) land(t, k.default_value);
+  }
+}
+}  // namespace
+
+void apply_declared_defaults(CaseSpec& c) { apply_defaults(c); }
+void apply_declared_defaults(MaterialSpec& m) { apply_defaults(m); }
+void apply_declared_defaults(GeometryBlock& g) { apply_defaults(g); }
+void apply_declared_defaults(ProbeSpec& p) { apply_defaults(p); }
 
 std::string spec_path_of(const std::string& instance_path) {
   static const std::regex index(R"(\[[0-9]+\])");
@@ -493,7 +597,8 @@ std::string case_reference_markdown() {
     if (k.at_least) bounds += fmt::format(" >= {}", *k.at_least);
     if (k.at_most) bounds += fmt::format(" <= {}", *k.at_most);
     if (!bounds.empty()) type += "," + bounds;
-    const std::string def = k.required ? "**required**" : (k.default_text.empty() ? "-" : k.default_text);
+    const std::string doc_default = k.default_doc();
+    const std::string def = k.required ? "**required**" : (doc_default.empty() ? "-" : doc_default);
     out += fmt::format("| `{}` | {} | {} | {} | {} |\n", k.path.substr(group.size() + 1), type, def,
                        k.unit, k.doc);
   }

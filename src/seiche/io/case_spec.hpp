@@ -22,6 +22,7 @@ struct ProbeSpec {
   double position[3] = {0, 0, 0};
   LevelSurface surface = LevelSurface::Highest;  // level gauges only
   bool fluid_only = false;                        // pressure probes: interpolate the fluid particles alone
+  bool operator==(const ProbeSpec&) const = default;
 };
 
 // One resolved setting, for `seiche check`: where it came from and its value.
@@ -37,24 +38,27 @@ struct ResolvedSetting {
 // row (physics/material.hpp holds what the schemes read).
 struct MaterialSpec {
   std::string name;
-  double rho0 = 1000, c0 = 0, gamma = 7, p_background = 0;
-  double alpha = 0.01, nu = 1e-6;
+  double rho0 = 0, c0 = 0, gamma = 0, p_background = 0;  // the reader starts from the declared defaults
+  double alpha = 0, nu = 0;
 };
 
 // The formulation a case chose (sph.scheme): Riemann SPH runs in Wcsph with its own pair pass.
 enum class SchemeKind { Wcsph, Riemann, Isph };
 
+// Every member that a case key sets is declared with that key in io/case_schema.cpp (its
+// default, bounds and choices): the reader starts from apply_declared_defaults, so the values
+// here hold only until then.
 struct CaseSpec {
   std::string file;  // path of the case file
-  std::string name;
-  int dim = 2;
+  std::string name, description;
+  int dim = 0;
   double end_time = 0;
 
   // [fluid]: material 0
-  std::string fluid_name = "water";
-  double rho0 = 1000, c0 = 0, gamma = 7, p_background = 0;
-  ViscosityKind viscosity = ViscosityKind::Artificial;  // the model, for every material
-  double alpha = 0.01, nu = 1e-6;
+  std::string fluid_name;
+  double rho0 = 0, c0 = 0, gamma = 0, p_background = 0;
+  ViscosityKind viscosity{};  // the model, for every material
+  double alpha = 0, nu = 0;
   bool viscosity_lattice_correction = false;
   // [[materials]]: materials 1, 2, ... (geometry[].material names them)
   std::vector<MaterialSpec> extra_materials;
@@ -62,48 +66,49 @@ struct CaseSpec {
   double gravity[3] = {0, 0, 0};
   // [sph]
   double dp = 0, h = 0, h_over_dp = 0;
-  KernelKind kernel = KernelKind::WendlandC2;
-  DensityKind density = DensityKind::Continuity;
-  DiffusionKind diffusion = DiffusionKind::Fourtakas;
-  double delta = 0.1;
+  KernelKind kernel{};
+  DensityKind density{};
+  DiffusionKind diffusion{};
+  double delta = 0;
   int filter_every = 0;
-  SchemeKind scheme = SchemeKind::Wcsph;
-  RiemannSolverKind riemann_solver = RiemannSolverKind::ZhangLimited;
-  double riemann_eta = 3;
+  SchemeKind scheme{};
+  RiemannSolverKind riemann_solver{};
+  double riemann_eta = 0;
   bool riemann_hydrostatic_correction = false;
   // [isph], [free_surface], [shifting]
   PressureSolverSettings pressure_solver;
-  PpeLaplacian ppe_laplacian = PpeLaplacian::Consistent;
-  PpeSurface ppe_surface = PpeSurface::Dirichlet;  // isph.surface_condition
+  PpeLaplacian ppe_laplacian{};
+  PpeSurface ppe_surface{};                 // isph.surface_condition
   double isph_gradient_min_eigenvalue = 0;  // isph.gradient_min_eigenvalue
-  IsphPositionUpdate isph_position_update = IsphPositionUpdate::Average;  // isph.position_update
-  FreeSurfaceCriterion free_surface_criterion = FreeSurfaceCriterion::Divergence;
-  double free_surface_threshold = 1.5;
-  ShiftingModel shifting = ShiftingModel::None;
-  double shifting_coefficient = 2;
+  IsphPositionUpdate isph_position_update{};
+  FreeSurfaceCriterion free_surface_criterion{};
+  double free_surface_threshold = 0;
+  ShiftingModel shifting{};
+  double shifting_coefficient = 0;
   // [time]
-  IntegratorKind integrator = IntegratorKind::Symplectic;
-  double cfl = 0.2, dt_max = 0;
-  int verlet_euler_every = 40;
+  IntegratorKind integrator{};
+  double cfl = 0, dt_max = 0;  // dt_max 0: no limit
+  int verlet_euler_every = 0;
   bool compensated_sums = false;
   // [walls]
-  WallKind walls = WallKind::Adami;
-  bool no_slip = true;
-  GhostVelocity ghost_velocity = GhostVelocity::Mean;
-  double repulsion_k = 0;  // walls.model = "repulsive": K of Monaghan & Kajtar (2009), m^2/s^2
-  int repulsion_beta = 2;  // and their beta: dp over the wall particles' spacing
-  double guard_strength = 0;  // walls.guard = "lennard_jones": D of Monaghan (1994), m^2/s^2; 0: no guard
+  WallKind walls{};
+  bool no_slip = false;
+  GhostVelocity ghost_velocity{};
+  double repulsion_k = 0;     // walls.model = "repulsive": K of Monaghan & Kajtar (2009), m^2/s^2
+  int repulsion_beta = 0;     // and their beta: dp over the wall particles' spacing
+  bool wall_guard = false;    // walls.guard = "lennard_jones"
+  double guard_strength = 0;  // its D of Monaghan (1994), m^2/s^2; 0: no guard
   bool isph_guard_limit = false;  // isph.guard_limit (boundaries/wall_guard.hpp, guard_step_limited)
   // [domain]
   bool domain_given = false;
-  double domain_margin = 0.1;
+  double domain_margin = 0;
   double domain_min[3] = {0, 0, 0}, domain_max[3] = {0, 0, 0};
   bool periodic[3] = {false, false, false};
   // [[geometry]]
   std::vector<GeometryBlock> geometry;
   // [output]
   std::string output_dir;
-  double frame_interval = 0, checkpoint_interval = 0, log_interval = 10;
+  double frame_interval = 0, checkpoint_interval = 0, log_interval = 0;
   // [probes]
   double probe_interval = 0;
   std::vector<ProbeSpec> pressure_probes, level_probes;

@@ -54,6 +54,7 @@ struct PressureSolverSettings {
   // of Jacobi, then GMRES in place of BiCGSTAB (retry_settings). The run stops only when the
   // last of them fails too.
   bool retry = true;
+  bool operator==(const PressureSolverSettings&) const = default;
 };
 
 // The settings a failed solve is retried with, in order (empty when `retry` is off or both the
