@@ -1,5 +1,6 @@
 // A run stopped at a checkpoint and restarted ends in the same state, bit for bit, as one that
-// ran straight through; its probe series continue as if never interrupted. For each integrator.
+// ran straight through; its probe series continue as if never interrupted. For each integrator,
+// and for a case of two materials (whose particles keep their material through the checkpoint).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -13,13 +14,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void restart_matches(const std::string& integrator) {
-  SCOPED_TRACE(integrator);
-  CaseSpec c = edited_case(source("cases/surge_front_2d.toml"),
-                           {{"dp = 0.00584", "dp = 0.0146"},
-                            {"[walls]", "[time]\nintegrator = \"" + integrator + "\"\n\n[walls]"},
-                            {"frame_interval = 0.01", "frame_interval = 0.01\ncheckpoint_interval = 0.5"}});
-  const fs::path base = fs::temp_directory_path() / ("seiche_restart_" + integrator + std::to_string(::getpid()));
+void restart_matches(const CaseSpec& c, const std::string& tag) {
+  SCOPED_TRACE(tag);
+  const fs::path base = fs::temp_directory_path() / ("seiche_restart_" + tag + std::to_string(::getpid()));
   fs::remove_all(base);
   RunOptions opt;
   opt.log = nullptr;
@@ -45,6 +42,7 @@ void restart_matches(const std::string& integrator) {
   EXPECT_EQ(resumed.state().integrator.step, straight.state().integrator.step);
   ASSERT_EQ(a.size(), b.size());
   std::size_t differing = 0;
+  EXPECT_EQ(a.material, b.material);
   for (std::size_t i = 0; i < a.size(); ++i)
     for (int d = 0; d < 2; ++d)
       differing += (a.pos[i][d] != b.pos[i][d]) + (a.vel[i][d] != b.vel[i][d]) + (i < a.rho.size() && a.rho[i] != b.rho[i]);
@@ -55,8 +53,23 @@ void restart_matches(const std::string& integrator) {
   fs::remove_all(base);
 }
 
+void restart_matches(const std::string& integrator) {
+  restart_matches(edited_case(source("cases/surge_front_2d.toml"),
+                              {{"dp = 0.00584", "dp = 0.0146"},
+                               {"[walls]", "[time]\nintegrator = \"" + integrator + "\"\n\n[walls]"},
+                               {"frame_interval = 0.01", "frame_interval = 0.01\ncheckpoint_interval = 0.5"}}),
+                  integrator);
+}
+
 }  // namespace
 
 TEST(Restart, SameStateAsUninterruptedSymplectic) { restart_matches("symplectic"); }
 TEST(Restart, SameStateAsUninterruptedLeapfrog) { restart_matches("leapfrog"); }
 TEST(Restart, SameStateAsUninterruptedVerlet) { restart_matches("verlet"); }
+TEST(Restart, SameStateAsUninterruptedTwoMaterials) {
+  const CaseSpec c = edited_case(source("cases/two_layer_tank_2d.toml"),
+                                 {{"[probes]\ninterval = 0.01", "[probes]\ninterval = 0.002"},
+                                  {"frame_interval = 0.05", "frame_interval = 0.01\ncheckpoint_interval = 0.5"}});
+  ASSERT_EQ(c.materials().size(), 2u);
+  restart_matches(c, "two_materials");
+}

@@ -29,8 +29,9 @@ constexpr auto kFluid = static_cast<std::uint8_t>(Kind::Fluid);
 constexpr auto kWall = static_cast<std::uint8_t>(Kind::Wall);
 
 // Summation density, seed eq. (3), for fluid particles over all neighbours. With more than one
-// material, rho_a = m_a sum_b W_ab (Hu & Adams 2006, eq. 4): the particle's own mass over its
-// volume, so that a heavier neighbour across an interface does not make a light particle heavy.
+// material, rho_a = m_a sum_b W_ab (Hu & Adams 2006, J. Comput. Phys. 213:844): the particle's own
+// mass over its volume, so that a heavier neighbour across an interface does not make a light
+// particle heavy.
 template <int D, class K>
 void summation_density_pass(const CellList<D>& cells, ParticleSet<D>& ps, const K& kern,
                             real support2, bool multi) {
@@ -346,7 +347,7 @@ struct PairOut {
 };
 
 // Continuity of a pair for particle i: m_j u_ij.grad_i W_ij (seed eq. 12c); with more than one
-// material rho_i V_j u_ij.grad_i W_ij (Colagrossi & Landrini 2003, eq. 2.8), which is the same
+// material rho_i V_j u_ij.grad_i W_ij (Colagrossi & Landrini 2003, sec. 2), which is the same
 // within a material and does not weigh a neighbour of the other material by its mass.
 template <int D, bool Multi>
 SEICHE_HD inline real pair_continuity(real m_j, real rho_i, real rho_j, const Vec<D>& u, const Vec<D>& gW) {
