@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include "seiche/validation/analytical.hpp"
@@ -274,10 +277,17 @@ TEST(ValidationCaseSetup, OverridesReachTheCaseSpec) {
 // The dam break as each formulation of the report runs it: ISPH with the Morris Laplacian and the
 // wall guard (the keys that carry it past the first impact, docs/formulations.md), the others as
 // their formulation sets them.
+Context validation_context() {
+  Context ctx;
+  ctx.root = std::string(SEICHE_SOURCE_DIR) + "/validation";
+  return ctx;
+}
+
 TEST(ValidationCaseSetup, DamBreakKeysPerFormulation) {
-  const auto file = std::string(SEICHE_SOURCE_DIR) + "/validation/cases/dam_break_lobovsky_2d.toml";
-  for (const Formulation& fm : pressure_formulations()) {
-    const CaseSpec c = load_case(file, dam_break_overrides(fm));
+  const Context ctx = validation_context();
+  const auto file = ctx.case_file("dam_break_lobovsky_2d.toml");
+  for (const Formulation& fm : pressure_formulations(ctx)) {
+    const CaseSpec c = load_case(file, case_overrides(ctx, "dam_break_lobovsky_2d.toml", fm));
     if (fm.key == "isph") {
       EXPECT_EQ(c.scheme, SchemeKind::Isph);
       EXPECT_EQ(c.ppe_laplacian, PpeLaplacian::Morris);
@@ -297,7 +307,7 @@ TEST(ValidationCaseSetup, DamBreakKeysPerFormulation) {
       EXPECT_EQ(c.guard_strength, 0) << fm.key << ": the case file has no guard";
     }
   }
-  const std::vector<Formulation> fms = pressure_formulations();
+  const std::vector<Formulation> fms = pressure_formulations(ctx);
   const Formulation& isph = fms.back();
   ASSERT_EQ(isph.key, "isph");
   EXPECT_EQ(load_case(file, isph.overrides).ppe_laplacian, PpeLaplacian::Consistent)
@@ -305,6 +315,63 @@ TEST(ValidationCaseSetup, DamBreakKeysPerFormulation) {
   EXPECT_EQ(load_case(file, isph.overrides).ppe_surface, PpeSurface::Dirichlet);
   EXPECT_EQ(load_case(file, isph.overrides).viscosity, ViscosityKind::Laminar)
       << "elsewhere ISPH takes the laminar viscosity of the case's kinematic_viscosity";
+}
+
+// An overlay's three parts: `keep` takes keys out of what it comes on top of, `remove` takes keys
+// out of the case file, the rest sets keys (tables flattened; a quoted key names an array entry).
+TEST(ValidationCaseSetup, OverlayKeepsRemovesAndSets) {
+  const auto dir = std::filesystem::temp_directory_path() / "seiche_overlay_test";
+  std::filesystem::create_directories(dir);
+  const auto overlay = dir / "o.toml";
+  {
+    std::ofstream f(overlay);
+    f << "keep = [\"fluid.alpha\"]\nremove = [\"sph.delta\"]\n\"geometry[0].layers\" = 2\n"
+         "[walls]\nmodel = \"dynamic\"\n[physics]\ngravity = [0.0, -9.0]\n";
+  }
+  const std::vector<Override> ov = with_overlay(overlay, {{"fluid.alpha", 0.5}, {"sph.kernel", std::string("wendland_c4")}});
+  auto find = [&](const std::string& k) {
+    return std::find_if(ov.begin(), ov.end(), [&](const Override& o) { return o.key == k; });
+  };
+  EXPECT_EQ(find("fluid.alpha"), ov.end()) << "kept as the case file has it";
+  ASSERT_NE(find("sph.kernel"), ov.end()) << "what the overlay does not name stays";
+  ASSERT_NE(find("sph.delta"), ov.end());
+  EXPECT_TRUE(std::holds_alternative<Unset>(find("sph.delta")->value));
+  ASSERT_NE(find("geometry[0].layers"), ov.end());
+  EXPECT_EQ(std::get<long long>(find("geometry[0].layers")->value), 2);
+  ASSERT_NE(find("walls.model"), ov.end());
+  EXPECT_EQ(std::get<std::string>(find("walls.model")->value), "dynamic");
+  ASSERT_NE(find("physics.gravity"), ov.end());
+  EXPECT_EQ(std::get<std::vector<double>>(find("physics.gravity")->value), (std::vector<double>{0.0, -9.0}));
+  {
+    std::ofstream f(overlay);
+    f << "keep = 3\n";
+  }
+  EXPECT_THROW(with_overlay(overlay), std::runtime_error) << "keep is a list of key names";
+  std::filesystem::remove_all(dir);
+}
+
+// Every overlay of validation/formulations/ applies to its case and gives a case the reader takes
+// (a misspelt key or a key its formulation refuses fails here, not hours into a validation run),
+// and each names a formulation and a case that exist.
+TEST(ValidationCaseSetup, EveryFormulationOverlayMakesAValidCase) {
+  const Context ctx = validation_context();
+  const std::vector<Formulation> fms = pressure_formulations(ctx);
+  int overlays = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(ctx.root / "formulations")) {
+    if (!entry.is_directory()) continue;
+    const std::string key = entry.path().filename().string();
+    Formulation fm{key, key, {}};
+    for (const Formulation& f : fms)
+      if (f.key == key) fm = f;
+    EXPECT_TRUE(fm.key == "dbc" || !fm.overrides.empty() || fm.primary()) << key << " is no formulation of the validation";
+    for (const auto& own : std::filesystem::directory_iterator(entry.path())) {
+      const std::string case_file = own.path().stem().string() + ".toml";
+      ASSERT_TRUE(std::filesystem::exists(ctx.case_file(case_file))) << own.path() << " names no case file";
+      EXPECT_NO_THROW(load_case(ctx.case_file(case_file), case_overrides(ctx, case_file, fm))) << own.path();
+      ++overlays;
+    }
+  }
+  EXPECT_GE(overlays, 7);
 }
 
 // The Lobovsky module reruns a level where a formulation stopped with geometry[1] jittered: that

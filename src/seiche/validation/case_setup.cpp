@@ -87,65 +87,79 @@ std::string case_text_with(const std::filesystem::path& file, const std::vector<
   return ss.str() + "\n";
 }
 
-std::vector<Formulation> pressure_formulations() {
-  const std::string none = "none";
-  return {{"wcsph", "WCSPH", {}},
-          {"riemann", "Riemann SPH",
-           {{"sph.scheme", std::string("riemann")}, {"sph.density_diffusion", none}, {"sph.delta", Unset{}}}},
-          {"isph", "ISPH",
-           {{"sph.scheme", std::string("isph")},
-            {"sph.density_diffusion", none},
-            {"sph.delta", Unset{}},
-            {"fluid.viscosity", std::string("laminar")},
-            {"fluid.alpha", Unset{}},
-            {"time.integrator", Unset{}},
-            {"time.compensated_sums", Unset{}},
-            {"time.cfl", Unset{}},
-            {"shifting.model", std::string("lind")}}}};
-}
+namespace {
 
-double still_tank_2d_h_over_dp(const Formulation& fm) { return fm.key == "isph" ? 1.5 : 2.0; }
-
-std::vector<Override> still_tank_2d_overrides(const Formulation& fm) {
-  std::vector<Override> ov = fm.overrides;
-  if (still_tank_2d_h_over_dp(fm) != 2.0) ov.push_back({"sph.h_over_dp", still_tank_2d_h_over_dp(fm)});
-  if (fm.key == "riemann") ov.push_back({"sph.riemann_hydrostatic_correction", true});
-  return ov;
-}
-
-std::vector<Override> dam_break_overrides(const Formulation& fm) {
-  std::vector<Override> ov = fm.overrides;
-  if (fm.key == "isph") {
-    // docs/formulations.md, "Known limitation: ISPH on the dam break": the case file's artificial viscosity
-    // kept (WCSPH's pair term in the predictor, alpha = 0.02 with c0 as its speed scale), not
-    // water's laminar one, with the wall guard's step limited (isph.guard_limit), and twice the
-    // step of the gradient and position settings below (time.cfl = 0.2): at H/dp = 30 eight runs of eight reach the end at CFL
-    // 0.2 and 0.25; with the viscosity alone eight of eight at CFL 0.15, five at 0.2; without
-    // either one of eight at 0.1 and none at 0.15.
-    std::erase_if(ov, [](const Override& o) { return o.key == "fluid.viscosity" || o.key == "fluid.alpha"; });
-    ov.push_back({"isph.laplacian", std::string("morris")});
-    ov.push_back({"walls.guard", std::string("lennard_jones")});
-    ov.push_back({"isph.surface_condition", std::string("missing_volume")});
-    // Jacobi: with these keys the incomplete LU's factorisation costs several times Jacobi's
-    // whole step at H/dp = 60 (docs/performance.md); a failed solve is retried with the
-    // incomplete LU. At the default tolerance (1e-6) Jacobi's solves are less exact than the
-    // incomplete LU's (which reaches it in two iterations, far below it), and over four runs
-    // each at H/dp = 30 the dam break stopped sooner (0.73-1.25 s against 0.61-1.31 s); at 1e-8
-    // it stopped at 1.17-1.28 s.
-    ov.push_back({"isph.preconditioner", std::string("jacobi")});
-    ov.push_back({"isph.tolerance", 1e-8});
-    // Eight runs each at H/dp = 30 (docs/formulations.md, "Known limitation: ISPH on the dam break"): the
-    // correction's gradient left as it stands where the renormalisation matrix's smallest
-    // eigenvalue is below 0.25 (thin jets and splashes), the positions advanced with the corrected
-    // velocity, and twice the default step (four times with the viscosity and guard limit above). Median stop 1.33 s (t* 7.6), six of eight past the
-    // plateau window, the earliest at 1.12 s; without these two keys 1.20 s, four of sixteen past
-    // it, the earliest at 0.46 s.
-    ov.push_back({"isph.gradient_min_eigenvalue", 0.25});
-    ov.push_back({"isph.position_update", std::string("corrected")});
-    ov.push_back({"isph.guard_limit", true});
-    ov.push_back({"time.cfl", 0.2});
+// An overlay's values as overrides: "table.key" = value, arrays of numbers or of strings.
+void flatten(const std::filesystem::path& file, const toml::table& t, const std::string& prefix, std::vector<Override>& out) {
+  for (auto&& [k, v] : t) {
+    const std::string key = prefix + std::string(k.str());
+    if (prefix.empty() && (key == "keep" || key == "remove")) continue;
+    if (const toml::table* sub = v.as_table()) {
+      flatten(file, *sub, key + ".", out);
+    } else if (const auto* i = v.as_integer()) {
+      out.push_back({key, static_cast<long long>(i->get())});
+    } else if (const auto* d = v.as_floating_point()) {
+      out.push_back({key, d->get()});
+    } else if (const auto* b = v.as_boolean()) {
+      out.push_back({key, b->get()});
+    } else if (const auto* s = v.as_string()) {
+      out.push_back({key, s->get()});
+    } else if (const toml::array* a = v.as_array()) {
+      if (!a->empty() && a->is_homogeneous(toml::node_type::string)) {
+        std::vector<std::string> xs;
+        for (const auto& e : *a) xs.push_back(e.value<std::string>().value());
+        out.push_back({key, xs});
+        continue;
+      }
+      std::vector<double> xs;
+      for (const auto& e : *a) {
+        if (!e.is_number()) throw std::runtime_error(fmt::format("{}: {}: an array of numbers or of strings", file.string(), key));
+        xs.push_back(e.value<double>().value());
+      }
+      out.push_back({key, xs});
+    } else {
+      throw std::runtime_error(fmt::format("{}: {}: a value, an array of numbers or of strings", file.string(), key));
+    }
   }
-  return ov;
+}
+
+std::vector<std::string> key_list(const std::filesystem::path& file, const toml::table& root, const char* name) {
+  std::vector<std::string> keys;
+  if (const toml::node* n = root.get(name)) {
+    const toml::array* a = n->as_array();
+    if (!a || !a->is_homogeneous(toml::node_type::string))
+      throw std::runtime_error(fmt::format("{}: {} is a list of key names", file.string(), name));
+    for (const auto& e : *a) keys.push_back(e.value<std::string>().value());
+  }
+  return keys;
+}
+
+}  // namespace
+
+std::vector<Override> with_overlay(const std::filesystem::path& overlay, std::vector<Override> base) {
+  toml::table root;
+  try {
+    root = toml::parse_file(overlay.string());
+  } catch (const toml::parse_error& e) {
+    throw std::runtime_error(fmt::format("{}: {}", overlay.string(), e.description()));
+  }
+  for (const std::string& k : key_list(overlay, root, "keep"))
+    std::erase_if(base, [&](const Override& o) { return o.key == k; });
+  for (const std::string& k : key_list(overlay, root, "remove")) base.push_back({k, Unset{}});
+  flatten(overlay, root, "", base);
+  return base;
+}
+
+std::vector<Formulation> pressure_formulations(const Context& ctx) {
+  const auto dir = ctx.root / "formulations";
+  return {{"wcsph", "WCSPH", {}},
+          {"riemann", "Riemann SPH", with_overlay(dir / "riemann.toml")},
+          {"isph", "ISPH", with_overlay(dir / "isph.toml")}};
+}
+
+std::vector<Override> case_overrides(const Context& ctx, const std::string& case_file, const Formulation& fm) {
+  const auto own = ctx.root / "formulations" / fm.key / (std::filesystem::path(case_file).stem().string() + ".toml");
+  return std::filesystem::exists(own) ? with_overlay(own, fm.overrides) : fm.overrides;
 }
 
 double next_level_seconds(double last_s, double before_s, double least) {

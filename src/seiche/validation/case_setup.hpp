@@ -29,46 +29,29 @@ struct Override {
 // The case file's text with the overrides applied (tables created as needed), as TOML.
 std::string case_text_with(const std::filesystem::path& file, const std::vector<Override>& overrides);
 
-// A pressure formulation to run a case with (issue 5): the case file as it is (WCSPH, the
-// primary), or the case with the keys changed that another scheme needs.
+// A formulation to run a case with: the case file as it is (WCSPH, the primary), or the case
+// with the keys changed that another scheme needs. Those keys are data, never code: the overlay
+// validation/formulations/<key>.toml for every case, then validation/formulations/<key>/<case>.toml
+// for one case where that case needs more (each file says why).
 struct Formulation {
-  std::string key;   // "wcsph", "riemann", "isph": file names and figure names
+  std::string key;   // "wcsph", "riemann", "isph", "dbc": file names and figure names
   std::string name;  // "WCSPH", "Riemann SPH", "ISPH": table rows and check names
-  std::vector<Override> overrides;
+  std::vector<Override> overrides;  // formulations/<key>.toml's
   bool primary() const { return key == "wcsph"; }
 };
 
-// WCSPH as the case file sets it; Riemann SPH (sph.scheme = "riemann", Zhang et al. 2017
-// solver, no density diffusion: the solver's dissipation replaces it; the case's viscosity
-// kept); ISPH (sph.scheme = "isph", no density diffusion, laminar viscosity with the case's
-// kinematic_viscosity, its own projection step and its own default time.cfl, 0.05, in place of
-// the case's time keys; Lind shifting, with the case's coefficient or the default 2: without it
-// the particles of the cavity cluster and the run blows up, as Xu et al. 2009 found).
-std::vector<Formulation> pressure_formulations();
+// The overrides of an overlay file added to `base`: its `keep` list's keys taken out of `base`
+// (keys the formulation would change that a case keeps as its file has them), its `remove` list's
+// keys removed from the case file, every other key set (tables flattened to "table.key"; a quoted
+// key such as "geometry[0].layers" names an entry of an array of tables).
+std::vector<Override> with_overlay(const std::filesystem::path& overlay, std::vector<Override> base = {});
 
-// The 2-D still tank (validation/cases/hydrostatic_tank_2d.toml) as each formulation runs it, in
-// the hydrostatic case and in the noise case alike: the formulation's keys; for ISPH h = 1.5 dp
-// instead of the case file's 2 dp; for Riemann SPH sph.riemann_hydrostatic_correction. At 1.5 dp
-// WCSPH's and Riemann SPH's water never settles (the lattice rearranges after 0.4 s at H/dp = 40);
-// at 2 dp ISPH's does not stay at rest (its largest speed reaches 0.2 sqrt(gH)). Without the
-// correction Riemann SPH's kinetic energy grows at 2 dp too (the jump's hydrostatic part drives
-// a flow where the free surface cuts the support). The hydrostatic case reports the other
-// smoothing length of each, and Riemann SPH without the correction, as tried.
-double still_tank_2d_h_over_dp(const Formulation& fm);
-std::vector<Override> still_tank_2d_overrides(const Formulation& fm);
+// WCSPH as the case file sets it; Riemann SPH and ISPH with formulations/riemann.toml and isph.toml.
+std::vector<Formulation> pressure_formulations(const Context& ctx);
 
-// The Lobovsky dam break (validation/cases/dam_break_lobovsky_2d.toml) as each formulation runs
-// it, in the Lobovsky case and in the noise case alike: the formulation's keys; for ISPH also the
-// Morris Laplacian, the Lennard-Jones wall guard and the missing-volume free surface
-// (isph.laplacian = "morris", walls.guard = "lennard_jones", isph.surface_condition =
-// "missing_volume"). Over four runs each at H/dp = 30 (scripts/isph-dam-break-seeds.sh) the
-// consistent Laplacian stops at 0.22-0.24 s, at the surge's tip before any impact, the Morris
-// Laplacian with the guard at 0.53-1.03 s, and with the missing volume as well at 0.61-1.31 s,
-// three of the four past 1.18 s (docs/formulations.md). The pressure solve takes the Jacobi
-// preconditioner at tolerance 1e-8 (isph.preconditioner = "jacobi", isph.tolerance = 1e-8):
-// cheaper than the incomplete LU with these keys, as far over four runs (case_setup.cpp). Also
-// isph.gradient_min_eigenvalue = 0.25, isph.position_update = "corrected" and time.cfl = 0.2: over eight runs at H/dp = 30 the earliest stop is 1.12 s, the median 1.33 s.
-std::vector<Override> dam_break_overrides(const Formulation& fm);
+// The keys a case runs with in a formulation: the formulation's, then the case's own overlay
+// formulations/<key>/<case>.toml when there is one.
+std::vector<Override> case_overrides(const Context& ctx, const std::string& case_file, const Formulation& fm);
 
 // What a finer level is expected to cost from the wall times of the last level run and of the one
 // before it (0 when there is none): the last times their ratio, at least `least` (a level of half

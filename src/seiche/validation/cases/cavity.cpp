@@ -149,17 +149,14 @@ void run_re(const Context& ctx, CaseReport& rep, int re, const Formulation& fm) 
   // L/dp = 100 on 2 threads (docs/performance.md). Its BiCGSTAB broke down once at L/dp = 50
   // (t = 6.68 s, a residual of NaN), which isph.retry (on by default) now solves again with the
   // incomplete LU; the report counts the steps so retried.
-  std::vector<Override> ov_fm = fm.overrides;
-  if (fm.key == "isph") ov_fm.push_back({"isph.preconditioner", std::string("jacobi")});
-  if (fm.key == "isph" && re == 100)
-    ov_fm.insert(ov_fm.end(), {{"sph.kernel", std::string("wendland_c2")}, {"sph.h_over_dp", 1.5}});
-  // Riemann SPH and ISPH take the Lennard-Jones wall guard (walls.guard, boundaries/wall_guard.hpp):
-  // without it their fluid passes into the right wall below the lid, where the lid drags it into
-  // the corner (Riemann SPH lost 270 particles over the three levels, ISPH stopped at L/dp = 100;
-  // docs/formulations.md). Riemann SPH's run without it is tried below.
-  const bool guarded = re == 100 && (fm.key == "riemann" || fm.key == "isph");
-  const std::vector<Override> unguarded = ov_fm;
-  if (guarded) ov_fm.push_back({"walls.guard", std::string("lennard_jones")});
+  // The formulation's keys and this Reynolds number's own (validation/formulations/<key>/cavity_re100.toml:
+  // ISPH's Jacobi preconditioner and smoothing length, the Lennard-Jones wall guard of Riemann SPH
+  // and ISPH; each file says why).
+  std::vector<Override> ov_fm = case_overrides(ctx, file, fm);
+  // Riemann SPH's run without the guard is tried below.
+  const bool guarded = std::any_of(ov_fm.begin(), ov_fm.end(), [](const Override& o) { return o.key == "walls.guard"; });
+  std::vector<Override> unguarded = ov_fm;
+  std::erase_if(unguarded, [](const Override& o) { return o.key == "walls.guard"; });
   const std::string col_u = fmt::format("u_Re{}", re), col_v = fmt::format("v_Re{}", re);
   const auto tu = read_reference_csv(ctx.data_file("ghia1982_u_vertical_centreline.csv").string());
   const auto tv = read_reference_csv(ctx.data_file("ghia1982_v_horizontal_centreline.csv").string());
@@ -362,7 +359,7 @@ void run(const Context& ctx, CaseReport& rep) {
       "Riemann SPH and ISPH at Re = 100, both with the Lennard-Jones wall guard of Monaghan (1994) (walls.guard, "
       "zero unless a fluid particle comes within 0.75 dp of a wall particle).";
   rep.formulation = "Given per Reynolds number below (from the resolved case settings).";
-  const std::vector<Formulation> fms = pressure_formulations();
+  const std::vector<Formulation> fms = pressure_formulations(ctx);
   if (ctx.runs(fms[0].key)) {
     run_re(ctx, rep, 100, fms[0]);
     run_re(ctx, rep, 1000, fms[0]);

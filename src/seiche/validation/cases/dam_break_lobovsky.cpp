@@ -22,6 +22,7 @@ namespace {
 
 constexpr double H = 0.3, g = 9.81, impact_level = 0.1, plateau_t0 = 6.5, plateau_t1 = 7.15, window_s = 0.01;
 const double tstar_per_s = std::sqrt(g / H);
+constexpr const char* kFile = "dam_break_lobovsky_2d.toml";
 
 // The part beside the pressure formulations: WCSPH with DualSPHysics' walls and settings (PEERS.md:
 // one layer of dynamic boundary particles whose viscous term acts on the fluid, h = sqrt(2) dp),
@@ -29,13 +30,8 @@ const double tstar_per_s = std::sqrt(g / H);
 // the wall (dynamic boundaries hold the water off by a repulsive pressure across a gap, so the
 // wall particles' own pressure is not the water's). A like-for-like comparison with DualSPHysics,
 // judged by the same thresholds as every part.
-Formulation dualsphysics_walls() {
-  return {"dbc", "WCSPH, DualSPHysics' walls",
-          {{"walls.model", std::string("dynamic")},
-           {"walls.slip", std::string("no_slip")},
-           {"sph.h_over_dp", std::sqrt(2.0)},
-           {"geometry[0].layers", 1LL}}};
-}
+// Its keys: validation/formulations/dbc/dam_break_lobovsky_2d.toml.
+Formulation dualsphysics_walls() { return {"dbc", "WCSPH, DualSPHysics' walls", {}}; }
 bool reads_off_wall(const Formulation& fm) { return fm.key == "dbc"; }
 constexpr double off_wall_h = 1.5;  // where DualSPHysics read its sensor 1: 1.5 h from the wall
 
@@ -103,7 +99,7 @@ struct LobovskyRun {
 LobovskyRun run_level(const Context& ctx, int n, bool snapshots, std::vector<Override> overrides = {},
                       bool keep_on_stop = false, bool off_wall = false) {
   overrides.push_back({"sph.dp", H / n});
-  const CaseSpec spec = load_case(ctx.case_file("dam_break_lobovsky_2d.toml"), overrides);
+  const CaseSpec spec = load_case(ctx.case_file(kFile), overrides);
   Stopwatch sw;
   Simulation<2> sim(spec, run_options(ctx));
   LobovskyRun r;
@@ -378,7 +374,7 @@ void run_formulation(const Context& ctx, CaseReport& rep, const Formulation& fm,
     std::vector<LobovskyRun> runs;
     for (int seed = 1; seed <= count; ++seed) {
       ctx.note(rep.name, fmt::format("{}H/dp = {}, initial positions jittered by 1e-6 dp (seed {}) ...", who, n, seed));
-      std::vector<Override> ov = dam_break_overrides(fm);
+      std::vector<Override> ov = case_overrides(ctx, kFile, fm);
       ov.insert(ov.end(), {{"geometry[1].jitter", 1e-6}, {"geometry[1].seed", static_cast<long long>(seed)}});
       runs.push_back(run_level(ctx, n, false, ov, true, reads_off_wall(fm)));
     }
@@ -407,7 +403,7 @@ void run_formulation(const Context& ctx, CaseReport& rep, const Formulation& fm,
     ctx.note(rep.name, fmt::format("{}H/dp = {} ...", who, ns[k]));
     try {
       // Snapshots at the finest level; every level beside the case file's, whose finest may be left out for its cost.
-      res.push_back(run_level(ctx, ns[k], !fm.primary() || k + 1 == ns.size(), dam_break_overrides(fm), !fm.primary(),
+      res.push_back(run_level(ctx, ns[k], !fm.primary() || k + 1 == ns.size(), case_overrides(ctx, kFile, fm), !fm.primary(),
                               reads_off_wall(fm)));
     } catch (const std::exception& e) {  // a formulation that does not hold on this case
       if (fm.primary()) throw;
@@ -861,7 +857,7 @@ void run(const Context& ctx, CaseReport& rep) {
   const References refs{read_reference_csv(ctx.data_file("lobovsky2014_H300_pressure_run5.csv").string()),
                         read_reference_csv(ctx.data_file("lobovsky2014_H300_water_level_ETSIN01.csv").string()),
                         read_reference_csv(ctx.data_file("dualsphysics_lobovsky2014_errors.csv").string())};
-  for (const Formulation& fm : pressure_formulations())
+  for (const Formulation& fm : pressure_formulations(ctx))
     if (ctx.runs(fm.key)) run_formulation(ctx, rep, fm, refs);
   if (ctx.runs(dualsphysics_walls().key)) run_formulation(ctx, rep, dualsphysics_walls(), refs);
 }

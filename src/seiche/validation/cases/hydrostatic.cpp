@@ -40,7 +40,7 @@ template <int D>
 TankResult run_tank(const Context& ctx, const std::string& file, const std::string& walls, int n, const Formulation& fm,
                     std::vector<Override> extra = {}) {
   const double dp = H / n;
-  std::vector<Override> ov = D == 2 ? still_tank_2d_overrides(fm) : fm.overrides;
+  std::vector<Override> ov = case_overrides(ctx, file, fm);
   // Still water moves by less than half a float's spacing of its position and density per step
   // at the finer levels: compensated sums (time.compensated_sums), for the schemes that integrate
   // both (ISPH has its own projection step).
@@ -155,13 +155,14 @@ void run_family(const Context& ctx, CaseReport& rep, int dim, const std::string&
                          fmt_num(t.ke_last / t.ke_first, 3), fmt_num(t.vmax / std::sqrt(g * H), 3), t.escaped));
   };
   if (dim == 2 && !ctx.quick) {
-    // The other smoothing length of still_tank_2d_overrides (case_setup.hpp): 1.5 dp for WCSPH
-    // and Riemann SPH (about 21 neighbours: the square lattice rearranges after 0.4 s at H/dp = 40
-    // and the water never settles), 2 dp for ISPH.
+    // The other smoothing length (validation/formulations/isph/hydrostatic_tank_2d.toml): 1.5 dp
+    // for WCSPH and Riemann SPH (about 21 neighbours: the square lattice rearranges after 0.4 s at
+    // H/dp = 40 and the water never settles), 2 dp for ISPH.
     // At H/dp = 40, the finest level before H/dp = 80 was added (an eighth of its cost).
     // The repulsive walls run at 1.5 dp (repulsive_h_over_dp): the case file's 2 dp at the finest level.
     const bool rep_walls = walls == "repulsive";
-    const double h_here = rep_walls ? repulsive_h_over_dp : still_tank_2d_h_over_dp(fm);
+    const double h_here =
+        rep_walls ? repulsive_h_over_dp : load_case(ctx.case_file(file), case_overrides(ctx, file, fm)).h_over_dp;
     const double h_other = h_here == 2.0 ? 1.5 : 2.0;
     tried(fmt::format("h = {} dp{}", fmt_num(h_other, 2), rep_walls ? " (the case file's)" : ""),
           fmt::format("with h = {} dp", h_other), rep_walls ? ns.back() : 40, {{"sph.h_over_dp", h_other}});
@@ -269,7 +270,7 @@ void run(const Context& ctx, CaseReport& rep) {
       "2-D and 3-D, then Riemann SPH and ISPH in the 2-D tank with Adami walls.";
   rep.formulation = "Given per tank below (from the resolved case settings).";
 
-  const std::vector<Formulation> fms = pressure_formulations();
+  const std::vector<Formulation> fms = pressure_formulations(ctx);
   if (ctx.runs(fms[0].key))
     for (int dim : {2, 3})
       for (const char* w : {"adami", "dynamic", "repulsive"})

@@ -130,16 +130,16 @@ void run(const Context& ctx, CaseReport& rep) {
     double tank_noise = 0, dam_noise = 0;
   };
   std::vector<Row> rows;
-  for (const Formulation& fm : pressure_formulations()) {
+  for (const Formulation& fm : pressure_formulations(ctx)) {
     if (!fm.primary() && !ctx.runs(fm.key)) continue;  // WCSPH always: the others are compared with it
     Row r{fm, {}, {}, 0, 0};
     ctx.note(rep.name, fm.name + ": still-water tank ...");
-    std::vector<Override> ot = still_tank_2d_overrides(fm);
+    std::vector<Override> ot = case_overrides(ctx, "hydrostatic_tank_2d.toml", fm);
     ot.push_back({"sph.dp", H_tank / n_tank});
     r.tank = run_probe(ctx, "hydrostatic_tank_2d.toml", ot, H_tank, dt_tank, 0);
     r.tank_noise = window_noise(r.tank, 0.75, 1.5);
     ctx.note(rep.name, fm.name + ": dam break ...");
-    std::vector<Override> od = dam_break_overrides(fm);
+    std::vector<Override> od = case_overrides(ctx, "dam_break_lobovsky_2d.toml", fm);
     od.push_back({"sph.dp", H_dam / n_dam});
     r.dam = run_probe(ctx, "dam_break_lobovsky_2d.toml", od, H_dam, dt_dam, 6.0 / tstar);
     r.dam_noise = window_noise(r.dam, 6.5 / tstar, 7.15 / tstar);

@@ -15,6 +15,8 @@
 namespace seiche::validation {
 namespace {
 
+constexpr const char* kFile = "taylor_green_2d.toml";
+
 struct TgLevel {
   Level level;
   double decay_rate = 0;        // least-squares slope of ln E(t) over the samples in [0, t_end]
@@ -42,7 +44,7 @@ TgLevel run_level(const Context& ctx, int n, const TaylorGreen& tg, bool keep_fi
                   const std::vector<Override>& extra = {}, std::string* formulation = nullptr) {
   std::vector<Override> ov = {{"sph.dp", tg.L / n}};
   ov.insert(ov.end(), extra.begin(), extra.end());
-  const CaseSpec spec = load_case(ctx.case_file("taylor_green_2d.toml"), ov);
+  const CaseSpec spec = load_case(ctx.case_file(kFile), ov);
   if (formulation) *formulation = formulation_text(spec);
   Stopwatch sw;
   Simulation<2> sim(spec, run_options(ctx));
@@ -117,7 +119,7 @@ void run_formulation(const Context& ctx, CaseReport& rep, const TaylorGreen& tg,
   std::string formulation;
   for (std::size_t k = 0; k < ns.size(); ++k) {
     ctx.note(rep.name, fmt::format("{}L/dp = {} ...", who, ns[k]));
-    res.push_back(run_level(ctx, ns[k], tg, k + 1 == ns.size(), fm.overrides, &formulation));
+    res.push_back(run_level(ctx, ns[k], tg, k + 1 == ns.size(), case_overrides(ctx, kFile, fm), &formulation));
     levels.push_back(res.back().level);
     ctx.note(rep.name, fmt::format("{}L/dp = {}: decay rate {:.5g} (exact {:.5g}), L2 velocity error {:.3g} %, {:.1f} s",
                                    who, ns[k], res.back().decay_rate, rate, 100 * res.back().level.err.l2,
@@ -226,7 +228,7 @@ void run_formulation(const Context& ctx, CaseReport& rep, const TaylorGreen& tg,
     std::vector<std::vector<std::string>> vr;
     for (const auto& v : variants) {
       ctx.note(rep.name, fmt::format("{}variant at L/dp = 50: {} ...", who, v.what));
-      std::vector<Override> ov = fm.overrides;
+      std::vector<Override> ov = case_overrides(ctx, kFile, fm);
       ov.insert(ov.end(), v.overrides.begin(), v.overrides.end());
       try {
         const TgLevel a = run_level(ctx, 50, tg, false, ov);
@@ -326,12 +328,9 @@ void run(const Context& ctx, CaseReport& rep) {
       "WCSPH as the case file sets it, then Riemann SPH and ISPH (the case with the keys each needs changed; the "
       "shifting of the case file kept).",
       2 * tg.decay_rate());
-  for (Formulation fm : pressure_formulations()) {
+  // Riemann SPH without the limiter's dissipation: validation/formulations/riemann/taylor_green_2d.toml.
+  for (const Formulation& fm : pressure_formulations(ctx)) {
     if (!ctx.runs(fm.key)) continue;
-    // A smooth viscous flow without shocks: Riemann SPH without the limiter's dissipation
-    // (eta = 0; its acoustic density dissipation stays). The default eta = 3 is among the
-    // variants tried (a full run).
-    if (fm.key == "riemann") fm.overrides.push_back({"sph.riemann_eta", 0.0});
     run_formulation(ctx, rep, tg, fm);
   }
 }
