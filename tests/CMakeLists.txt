@@ -54,6 +54,7 @@ seiche_test(physics_tests physics
   physics/riemann_still_water_test.cpp
   physics/pair_counts_test.cpp
   physics/symmetric_pairs_test.cpp
+  physics/halo_hook_test.cpp
   physics/two_layer_test.cpp)
 
 add_subdirectory(cli)

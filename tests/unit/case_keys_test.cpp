@@ -10,19 +10,13 @@
 #include "seiche/io/case_reader.hpp"
 #include "seiche/io/case_schema.hpp"
 #include "seiche/io/case_spec.hpp"
+#include "tiny_case.hpp"
 
 using namespace seiche;
 
 namespace {
 
-const std::string kBase = R"([case]
-dimension = 2
-end_time = 0.5
-[fluid]
-max_speed = 2.0
-[sph]
-dp = 0.05
-)";
+const std::string kBase = test::kTinyHead;
 
 // Geometry that takes the conditional keys of blocks: a hollow wall with a sinusoidal motion,
 // a still wall, a jittered fluid block, and a probe of each kind.
@@ -57,7 +51,9 @@ position = [0.2, 0.1]
 // Cases that between them leave every key with a constant default at its default somewhere:
 // each formulation, with the options that open the conditional keys.
 std::vector<std::string> cases() {
-  return {kBase + kBlocks,
+  std::string no_density = kBase;  // fluid.density at its default too
+  no_density.erase(no_density.find("density = 1000.0\n"), std::string("density = 1000.0\n").size());
+  return {no_density + kBlocks,
           kBase + "scheme = \"riemann\"\n" + kBlocks,
           kBase + "scheme = \"isph\"\n[isph]\nsolver = \"gmres\"\n" + kBlocks,
           kBase + "scheme = \"isph\"\n[walls]\nguard = \"lennard_jones\"\n" + kBlocks,

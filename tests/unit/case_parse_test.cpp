@@ -2,6 +2,8 @@
 // line; valid files (the shipped cases among them) parse.
 #include <gtest/gtest.h>
 
+#include "tiny_case.hpp"
+
 #include <filesystem>
 #include <regex>
 
@@ -14,23 +16,7 @@ using namespace seiche;
 
 namespace {
 
-const std::string kValid = R"([case]
-dimension = 2
-end_time = 0.5
-
-[fluid]
-density = 1000.0
-max_speed = 2.0
-
-[sph]
-dp = 0.05
-
-[[geometry]]
-shape = "box"
-kind = "fluid"
-min = [0.0, 0.0]
-max = [0.5, 0.5]
-)";
+const std::string kValid = test::kTinyCase;
 
 // The error from parsing `text` (and building its particles); fails the test if none.
 InputError error_of(const std::string& text) {

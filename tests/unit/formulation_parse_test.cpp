@@ -4,29 +4,15 @@
 // and saying what to change.
 #include <gtest/gtest.h>
 
+#include "tiny_case.hpp"
+
 #include "seiche/io/case_reader.hpp"
 
 using namespace seiche;
 
 namespace {
 
-const std::string kBase = R"([case]
-dimension = 2
-end_time = 0.5
-
-[fluid]
-density = 1000.0
-max_speed = 2.0
-
-[sph]
-dp = 0.05
-
-[[geometry]]
-shape = "box"
-kind = "fluid"
-min = [0.0, 0.0]
-max = [0.5, 0.5]
-)";
+const std::string kBase = test::kTinyCase;
 
 // kBase with `sph_lines` appended to [sph] and `tables` (whole tables) at the end.
 std::string with(const std::string& sph_lines, const std::string& tables = "") {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "seiche/core/execution.hpp"
 #include "seiche/integrators/integrator.hpp"
 #include "seiche/integrators/rates.hpp"
 
@@ -58,12 +59,11 @@ double step_symplectic(IntegratorState& st, const R& scheme, const CellList<D>& 
   const std::size_t n = ps.size();
   real* res = ps.rho_res.empty() ? nullptr : ps.rho_res.data();
   Vec<D>* xres = ps.pos_res.empty() ? nullptr : ps.pos_res.data();
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (std::size_t i = 0; i < n; ++i) {
+  Exec::for_each_index(n, parallel_min_particles, [&](std::size_t i) {
     ps.rho_old[i] = ps.rho[i];
     if (scheme.integrates_density(ps, i))  // the prediction to n+1/2 keeps the residual as it is
       ps.rho[i] = scheme.limit_density(ps, i, res ? ps.rho[i] + (h2 * ps.drho[i] + res[i]) : ps.rho[i] + h2 * ps.drho[i]);
-    if (!ps.is_fluid(i)) continue;
+    if (!ps.is_fluid(i)) return;
     ps.pos_old[i] = ps.pos[i];
     ps.vel_old[i] = ps.vel[i];
     if (xres)
@@ -71,11 +71,10 @@ double step_symplectic(IntegratorState& st, const R& scheme, const CellList<D>& 
     else
       ps.pos[i] += ps.vel[i] * h2;
     ps.vel[i] += ps.acc[i] * h2;
-  }
+  });
   scheme.move_walls(ps, t, t + 0.5 * dt);
   scheme.evaluate(cells, ps, t + 0.5 * dt);
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (std::size_t i = 0; i < n; ++i) {
+  Exec::for_each_index(n, parallel_min_particles, [&](std::size_t i) {
     if (scheme.integrates_density(ps, i)) {
       const real eps = -ps.drho[i] / ps.rho[i] * rdt;
       // Compensated: rho^n plus its increment rho^n (-2 eps)/(2 + eps). Plain: the product as
@@ -83,13 +82,13 @@ double step_symplectic(IntegratorState& st, const R& scheme, const CellList<D>& 
       ps.rho[i] = res ? update_density(scheme, ps, i, ps.rho_old[i], ps.rho_old[i] * (real(-2) * eps) / (real(2) + eps), res + i)
                       : scheme.limit_density(ps, i, ps.rho_old[i] * (real(2) - eps) / (real(2) + eps));
     }
-    if (!ps.is_fluid(i)) continue;
+    if (!ps.is_fluid(i)) return;
     ps.vel[i] = ps.vel_old[i] + ps.acc[i] * rdt;
     if (xres)
       ps.pos[i] = add_compensated<D>(ps.pos_old[i], (ps.vel_old[i] + ps.vel[i]) * h2, xres + i);
     else
       ps.pos[i] = ps.pos_old[i] + (ps.vel_old[i] + ps.vel[i]) * h2;
-  }
+  });
   scheme.move_walls(ps, t + 0.5 * dt, t + dt);
   return dt;
 }
@@ -109,29 +108,27 @@ double step_leapfrog(IntegratorState& st, const R& scheme, const CellList<D>& ce
   const std::size_t n = ps.size();
   real* res = ps.rho_res.empty() ? nullptr : ps.rho_res.data();
   Vec<D>* xres = ps.pos_res.empty() ? nullptr : ps.pos_res.data();
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (std::size_t i = 0; i < n; ++i) {
+  Exec::for_each_index(n, parallel_min_particles, [&](std::size_t i) {
     if (scheme.integrates_density(ps, i)) {
       ps.rho_old[i] = res ? add_compensated(ps.rho[i], h2 * ps.drho[i], res[i]) : ps.rho[i] + h2 * ps.drho[i];  // rho^{n+1/2}
       ps.rho[i] = scheme.limit_density(ps, i, res ? ps.rho_old[i] + (h2 * ps.drho[i] + res[i]) : ps.rho_old[i] + h2 * ps.drho[i]);
     }
-    if (!ps.is_fluid(i)) continue;
+    if (!ps.is_fluid(i)) return;
     ps.vel_old[i] = ps.vel[i] + ps.acc[i] * h2;  // u^{n+1/2}
     if (xres)
       ps.pos[i] = add_compensated<D>(ps.pos[i], ps.vel_old[i] * rdt, xres + i);
     else
       ps.pos[i] += ps.vel_old[i] * rdt;
     ps.vel[i] = ps.vel_old[i] + ps.acc[i] * h2;  // predicted u^{n+1}
-  }
+  });
   scheme.move_walls(ps, t, t + dt);
   st.limits = scheme.evaluate(cells, ps, t + dt);
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (std::size_t i = 0; i < n; ++i) {
+  Exec::for_each_index(n, parallel_min_particles, [&](std::size_t i) {
     if (scheme.integrates_density(ps, i))
       ps.rho[i] = res ? update_density(scheme, ps, i, ps.rho_old[i], h2 * ps.drho[i], res + i)
                       : scheme.limit_density(ps, i, ps.rho_old[i] + h2 * ps.drho[i]);
     if (ps.is_fluid(i)) ps.vel[i] = ps.vel_old[i] + ps.acc[i] * h2;
-  }
+  });
   return dt;
 }
 
@@ -148,8 +145,7 @@ double step_verlet(IntegratorState& st, const R& scheme, const CellList<D>& cell
   const std::size_t n = ps.size();
   const bool comp = !ps.rho_res.empty();
   Vec<D>* xres = ps.pos_res.empty() ? nullptr : ps.pos_res.data();
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (std::size_t i = 0; i < n; ++i) {
+  Exec::for_each_index(n, parallel_min_particles, [&](std::size_t i) {
     if (scheme.integrates_density(ps, i)) {
       // Two interleaved sequences (n-1 -> n+1), each with its residual; an Euler step restarts
       // both from rho^n.
@@ -161,7 +157,7 @@ double step_verlet(IntegratorState& st, const R& scheme, const CellList<D>& cell
                        : scheme.limit_density(ps, i, base + k * ps.drho[i]);
       if (comp) ps.rho_res[i] = r;
     }
-    if (!ps.is_fluid(i)) continue;
+    if (!ps.is_fluid(i)) return;
     const Vec<D> u_n = ps.vel[i];
     const Vec<D> base = euler ? u_n : ps.vel_old[i];
     if (xres)
@@ -170,7 +166,7 @@ double step_verlet(IntegratorState& st, const R& scheme, const CellList<D>& cell
       ps.pos[i] += u_n * rdt + ps.acc[i] * half_dt2;
     ps.vel[i] = base + ps.acc[i] * k;
     ps.vel_old[i] = u_n;
-  }
+  });
   scheme.move_walls(ps, t, t + dt);
   return dt;
 }

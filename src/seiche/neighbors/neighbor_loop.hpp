@@ -7,12 +7,13 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "seiche/core/execution.hpp"
 #include "seiche/neighbors/cell_list.hpp"
 
 namespace seiche {
 
 // g(t0, t1) for every tile of cells [t0, t1) (cell coordinates; the third axis is [0, 1) in 2-D),
-// in parallel, one thread per tile. Tiles are 64 x 16 x 8 cells (64 x 32 in 2-D), so that the
+// in parallel, one thread per tile (Exec::for_each_task, core/execution.hpp). Tiles are 64 x 16 x 8 cells (64 x 32 in 2-D), so that the
 // neighbour data of a tile stays in the processor's cache however large the domain. (In
 // place of 64 x 8 x 4, fewer pairs cross a tile's faces, and those the symmetric pair pass
 // evaluates from both sides; 1.43-1.47 M particle-steps/s against 1.31-1.36 M at 171k on 2 threads,
@@ -31,8 +32,7 @@ void for_each_tile(const CellList<D>& cells, G&& g) {
     total *= ntiles[d];
   }
   const bool parallel = total > 1 && cells.end(cells.cell_count() - 1) >= parallel_min_pair_particles;
-#pragma omp parallel for schedule(dynamic, 1) if (parallel)
-  for (int t = 0; t < total; ++t) {
+  Exec::for_each_task(total, parallel, [&](int t) {
     int t0[3] = {0, 0, 0}, t1[3] = {1, 1, 1};
     int rest = t;
     for (int d = 0; d < D; ++d) {
@@ -41,7 +41,7 @@ void for_each_tile(const CellList<D>& cells, G&& g) {
       rest /= ntiles[d];
     }
     g(static_cast<const int*>(t0), static_cast<const int*>(t1));
-  }
+  });
 }
 
 // h(c) for every cell c of the tile [t0, t1), in the sorted order.

@@ -1,32 +1,24 @@
 #include "seiche/schemes/riemann_rates.hpp"
 
-#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
 
+#include "seiche/core/execution.hpp"
 #include "seiche/neighbors/neighbor_loop.hpp"
 #include "seiche/physics/continuity.hpp"
 #include "seiche/physics/riemann.hpp"
 #include "seiche/physics/time_step.hpp"
 #include "seiche/schemes/pair_stage.hpp"
+#include "seiche/schemes/riemann_pair.hpp"
+#include "seiche/schemes/wcsph_pair.hpp"
 #include "seiche/physics/viscosity_artificial.hpp"
 #include "seiche/physics/viscosity_laminar.hpp"
 
 namespace seiche {
 
 namespace {
-
-struct RiemannConstants {
-  real h, eta2, support2, c0;
-  real eta;        // Zhang's limiter
-  real alpha;      // artificial viscosity on top of the solver's dissipation (0 when off)
-  real nu;         // laminar viscosity
-  real wall_visc;  // 1: walls exert viscous forces (no-slip), 0: free slip
-  real mirror;     // 1: Adami walls enter with the mirrored velocity, 0: dynamic boundaries with their own
-  real hydro;      // rho0 with sph.riemann_hydrostatic_correction, else 0 (riemann_pressure_jump)
-};
 
 // With more than one material, the pair's coefficients from the two materials' rows (nmat x nmat
 // tables, row-major) and each material's sound speed: the impedances rho c0 of the two sides.
@@ -59,14 +51,14 @@ real pass(const CellList<D>& cells, ParticleSet<D>& ps, const PairStage<D>& st, 
   const real* M = st.mass.data();
   const real* FL = st.fluid.data();
   const std::int32_t* MAT = st.material.empty() ? nullptr : st.material.data();
-  buffers.resize(std::max(buffers.size(), static_cast<std::size_t>(omp_get_max_threads())));
+  buffers.resize(std::max(buffers.size(), static_cast<std::size_t>(Exec::max_threads())));
   std::vector<PassTally> vmax(buffers.size());
 
   for_each_particle(cells, [&](std::uint32_t a, const NeighborRange<D>* R, int nr) {
     // Loop constants as locals (read through the closure, GCC re-loads them in every lane).
     const K kn = kern;
-    const real h = k.h, eta2 = k.eta2, c0 = k.c0, eta = k.eta, alpha = k.alpha, nu = k.nu;
-    const real wall_visc = k.wall_visc, mirror_walls = k.mirror, hydro = k.hydro;
+    const RiemannConstants kc = k;
+    const real c0 = k.c0, nu = k.nu, hydro = k.hydro;
     const Vec<D> g = gravity;
     const real* Xl[D];
     const real* Ul[D];
@@ -82,7 +74,7 @@ real pass(const CellList<D>& cells, ParticleSet<D>& ps, const PairStage<D>& st, 
     const real* const fl_v = FL;
     const real* const z_v = impedance;
     const std::int32_t* const mat_v = MAT;
-    NeighborBuffer<D>& nb = buffers[static_cast<std::size_t>(omp_get_thread_num())];
+    NeighborBuffer<D>& nb = buffers[static_cast<std::size_t>(Exec::thread())];
     real xa[D], ua[D];
     for (int d = 0; d < D; ++d) {
       xa[d] = Xl[d][a];
@@ -95,7 +87,7 @@ real pass(const CellList<D>& cells, ParticleSet<D>& ps, const PairStage<D>& st, 
       return;
     }
     collect_neighbors<D>(Xl, xa, R, nr, k.support2, nb);
-    vmax[static_cast<std::size_t>(omp_get_thread_num())].count(nb.candidates, nb.n, nb.n);
+    vmax[static_cast<std::size_t>(Exec::thread())].count(nb.candidates, nb.n, nb.n);
     const std::int32_t* IDX = nb.idx.data();
     const real* DX[D];
     for (int d = 0; d < D; ++d) DX[d] = nb.dx[d].data();
@@ -113,10 +105,7 @@ real pass(const CellList<D>& cells, ParticleSet<D>& ps, const PairStage<D>& st, 
           u_ab[d] = ua[d] - Ul[d][b];
         }
         const Vec<D> gW = dx * kn.F(std::sqrt(R2[j]));
-        if constexpr (Multi)  // rho_a V_b u_ab.grad W (Colagrossi & Landrini 2003), as in the fluid's
-          drho += fl_v[b] * rho_v[a] * (m_v[b] / rho_v[b]) * dot(u_ab, gW);
-        else
-          drho += fl_v[b] * continuity_term<D>(m_v[b], u_ab, gW);
+        drho += fl_v[b] * pair_continuity<D, Multi>(m_v[b], rho_v[a], rho_v[b], u_ab, gW);
       }
       ps.acc[a] = Vec<D>::zero();
       ps.drho[a] = drho;
@@ -141,57 +130,25 @@ real pass(const CellList<D>& cells, ParticleSet<D>& ps, const PairStage<D>& st, 
         u_ab[d] = ua[d] - Ul[d][b];
         uv_ab[d] = Ghost ? ua[d] - UVl[d][b] : u_ab[d];  // Adami no-slip walls: ghost velocity
       }
-      const real r2 = R2[j], r = std::sqrt(r2);
-      const real F = kn.F(r);
-      const Vec<D> gW = dx * F;
-      const real m_b = m_v[b], rho_b = rho_v[b], fl_b = fl_v[b], p_b = p_v[b];
-      std::int32_t mat_b = 0;
-      if constexpr (Multi) mat_b = mat_v[b];
-      const real ur = dot(u_ab, dx);
-      const real dU = riemann_velocity_jump(ur, r, mirror_walls * (real(1) - fl_b));
-      const real dP = riemann_pressure_jump(p_a, p_b, Multi ? hydro_a[mat_b] : hydro, dot(g, dx));
-      real p_star, left_minus_star;
-      if constexpr (Solver == RiemannSolverKind::ZhangLimited) {
-        // Against a free-slip wall the limiter's dissipation is off: the mirrored state of the
-        // pair axis holds the tangential motion too, and its dissipation would be a friction
-        // on the wall (the dam-break front reached the far wall 19 % late at H/dp = 30).
-        const real eta_ab = eta * (fl_b + (real(1) - fl_b) * wall_visc);
-        if constexpr (Multi) {
-          const real Z_a = rho_a * c_a, Z_b = rho_b * c_m[mat_b];
-          p_star = zhang_two_material_star_pressure(Z_a, Z_b, rho_a, rho_b, p_a, p_b, dU, eta_ab);
-          left_minus_star = parshikov_left_minus_star(Z_a, Z_b, dU, dP);
-        } else {
-          const real rhobar = real(0.5) * (rho_a + rho_b);
-          p_star = zhang_star_pressure(p_a, p_b, rhobar, dU, c0, eta_ab);
-          left_minus_star = zhang_left_minus_star(dU, dP, rhobar, c0);
-        }
-      } else {
-        const real z_b = z_v[b];
-        p_star = parshikov_star_pressure(z_a, z_b, p_a, p_b, dU);
-        left_minus_star = parshikov_left_minus_star(z_a, z_b, dU, dP);
+      const real fl_b = fl_v[b];
+      RiemannPairCoeffs pc{c0, c0, real(0), hydro, nu, nu};
+      if constexpr (Multi) {
+        const std::int32_t mat_b = mat_v[b];
+        pc.c_a = c_a;
+        pc.c_b = c_m[mat_b];
+        pc.hydro = hydro_a[mat_b];
+        pc.nu_a = nu_a;
+        if constexpr (Laminar) pc.nu_b = nu_m[mat_b];
+        else pc.avisc = avisc_a[mat_b];
       }
-      // Repulsive walls take no part in continuity and pressure (their force comes after this pass).
-      const real couple = Repulsive ? fl_b : real(1);
-      drho += couple * riemann_continuity_term(rho_a, m_b / rho_b, left_minus_star, -F * r);
-      real f = couple * riemann_pressure_factor(m_b, p_star, rho_a, rho_b);
-      vs = smax(vs, advection_speed_term(h, ur, r2, eta2));
-      const real visc_w = fl_b + (real(1) - fl_b) * wall_visc;
-      Vec<D> lam = Vec<D>::zero();
-      if constexpr (Laminar) {
-        if constexpr (Multi)
-          lam = uv_ab * (visc_w * laminar_viscosity_factor_mu(m_b, rho_a * nu_a, rho_b * nu_m[mat_b], rho_a, rho_b,
-                                                              r2 * F, r2, eta2));
-        else
-          lam = uv_ab * (visc_w * laminar_viscosity_factor(m_b, nu, rho_a, rho_b, r2 * F, r2, eta2));
-      } else {
-        if constexpr (Multi)
-          f += visc_w * artificial_viscosity_factor(m_b, avisc_a[mat_b], h, real(1), rho_a, rho_b, dot(uv_ab, dx), r2, eta2);
-        else
-          f += visc_w * artificial_viscosity_factor(m_b, alpha, h, c0, rho_a, rho_b, dot(uv_ab, dx), r2, eta2);
-      }
-      acc0 += gW[0] * f + lam[0];
-      acc1 += gW[1] * f + lam[1];
-      if constexpr (D == 3) acc2 += gW[2] * f + lam[2];
+      const RiemannPairOut<D> o = riemann_pair<D, K, Solver, Laminar, Repulsive, Multi>(
+          kn, kc, pc, g, dx, u_ab, uv_ab, R2[j], m_v[b], fl_b, rho_a, rho_v[b], p_a, p_v[b], z_a,
+          Solver == RiemannSolverKind::ParshikovMedin ? z_v[b] : real(0));
+      drho += o.dr;
+      vs = smax(vs, o.vs);
+      acc0 += o.acc[0];
+      acc1 += o.acc[1];
+      if constexpr (D == 3) acc2 += o.acc[2];
     }
     Vec<D> acc;
     acc[0] = acc0;
@@ -199,7 +156,7 @@ real pass(const CellList<D>& cells, ParticleSet<D>& ps, const PairStage<D>& st, 
     if constexpr (D == 3) acc[2] = acc2;
     ps.acc[a] = acc + gravity;
     ps.drho[a] = drho;
-    PassTally& m = vmax[static_cast<std::size_t>(omp_get_thread_num())];
+    PassTally& m = vmax[static_cast<std::size_t>(Exec::thread())];
     m.v = std::max(m.v, vs);
   });
   return reduce_tallies(vmax, counts);
@@ -246,9 +203,9 @@ real riemann_rates_pass(const CellList<D>& cells, ParticleSet<D>& ps, const Pair
     const std::size_t n = ps.size();
     impedance.resize(n);
     const std::vector<Material>& mats = s.materials;
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-    for (std::size_t i = 0; i < n; ++i)
+    Exec::for_each_index(n, parallel_min_particles, [&](std::size_t i) {
       impedance[i] = st.rho[i] * tait_sound_speed(mats[ps.material[i]].eos(), st.rho[i]);
+    });
   }
   return with_kernel<D>(s.kernel, s.h, [&](const auto& kern) {
     using K = std::decay_t<decltype(kern)>;

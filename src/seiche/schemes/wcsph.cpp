@@ -1,12 +1,12 @@
 #include "seiche/schemes/wcsph.hpp"
 
-#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
 
 #include "seiche/boundaries/wall_adami.hpp"
+#include "seiche/core/execution.hpp"
 #include "seiche/boundaries/wall_guard.hpp"
 #include "seiche/boundaries/wall_motion.hpp"
 #include "seiche/boundaries/wall_repulsive.hpp"
@@ -20,6 +20,7 @@
 #include "seiche/physics/viscosity_laminar.hpp"
 #include "seiche/schemes/pair_stage.hpp"
 #include "seiche/schemes/riemann_rates.hpp"
+#include "seiche/schemes/wcsph_pair.hpp"
 
 namespace seiche {
 
@@ -78,8 +79,7 @@ void fill_stage(PairStage<D>& st, const ParticleSet<D>& ps, bool pressure, bool 
   fit(st.p, pressure);
   if (multi) st.material.resize(n);
   else std::vector<std::int32_t>().swap(st.material);
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (std::size_t i = 0; i < n; ++i) {
+  Exec::for_each_index(n, parallel_min_particles, [&](std::size_t i) {
     const bool fl = ps.kind[i] == kFluid;
     for (int d = 0; d < D; ++d) {
       st.x[d][i] = ps.pos[i][d];
@@ -93,7 +93,7 @@ void fill_stage(PairStage<D>& st, const ParticleSet<D>& ps, bool pressure, bool 
     st.fluid[i] = fl ? real(1) : real(0);
     if (pressure) st.p[i] = ps.p[i];
     if (multi) st.material[i] = ps.material[i];
-  }
+  });
 }
 
 // Local copies of the stage's array pointers, made inside a parallel loop body: read through
@@ -134,7 +134,7 @@ void adami_wall_pass(const CellList<D>& cells, ParticleSet<D>& ps, PairStage<D>&
     const StageView<D> v = view;
     if (ps.kind[w] != kWall) return;
     const K kn = kern;
-    NeighborBuffer<D>& nb = buffers[static_cast<std::size_t>(omp_get_thread_num())];
+    NeighborBuffer<D>& nb = buffers[static_cast<std::size_t>(Exec::thread())];
     real xw[D];
     for (int d = 0; d < D; ++d) xw[d] = v.x[d][w];
     collect_neighbors<D>(v.x, xw, R, nr, support2, nb);
@@ -196,15 +196,14 @@ void adami_wall_pass(const CellList<D>& cells, ParticleSet<D>& ps, PairStage<D>&
   // The stage's wall entries, now that no pass reads them.
   const std::size_t n = ps.size();
   const bool ghost = !st.uv[0].empty();
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (ps.kind[i] != kWall) continue;
+  Exec::for_each_index(n, parallel_min_particles, [&](std::size_t i) {
+    if (ps.kind[i] != kWall) return;
     st.rho[i] = ps.rho[i];
     st.pr2[i] = ps.p[i] / (ps.rho[i] * ps.rho[i]);
     st.p[i] = ps.p[i];
     if (ghost)
       for (int d = 0; d < D; ++d) st.uv[d][i] = ps.vel_wall[i][d];
-  }
+  });
 }
 
 // Renormalised density gradient of Antuono et al. (2012): <grad rho>_a = sum_b (rho_b - rho_a)
@@ -221,7 +220,7 @@ void density_gradient_pass(const CellList<D>& cells, ParticleSet<D>& ps, PairSta
     if (ps.kind[a] != kFluid) return;
     const std::int32_t mat_a = Multi ? v.mat[a] : 0;
     const K kn = kern;
-    NeighborBuffer<D>& nb = buffers[static_cast<std::size_t>(omp_get_thread_num())];
+    NeighborBuffer<D>& nb = buffers[static_cast<std::size_t>(Exec::thread())];
     real xa[D];
     for (int d = 0; d < D; ++d) xa[d] = v.x[d][a];
     collect_neighbors<D>(v.x, xa, R, nr, support2, nb);
@@ -277,9 +276,9 @@ void density_gradient_pass(const CellList<D>& cells, ParticleSet<D>& ps, PairSta
     ps.grad_rho[a] = correction_matrix_inverse<D>(M) * g;
   });
   const std::size_t n = ps.size();
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-  for (std::size_t i = 0; i < n; ++i)
+  Exec::for_each_index(n, parallel_min_particles, [&](std::size_t i) {
     for (int d = 0; d < D; ++d) st.g[d][i] = ps.kind[i] == kFluid ? ps.grad_rho[i][d] : real(0);
+  });
 }
 
 // Repulsive walls (boundaries/wall_repulsive.hpp): adds the wall particles' push to the
@@ -299,19 +298,6 @@ void repulsive_wall_pass(const CellList<D>& cells, ParticleSet<D>& ps, real supp
   });
 }
 
-// Constants of the pair pass; terms that are off have a zero coefficient. With more than one
-// material there is one set per material (that of particle a is read; the density diffusion acts
-// between particles of one material only, so b's share of it has the same constants).
-struct RatesConstants {
-  real h, eta2, support2, c0;
-  real alpha;        // artificial viscosity (0 when off)
-  real nu;           // laminar viscosity
-  real delta_h_c0;   // density diffusion delta h c0 (0 when off)
-  real fourtakas;    // 1 to remove the hydrostatic part (Fourtakas et al. 2019), else 0
-  real x_per_gr, c1, c2;  // hydrostatic density difference series
-  real wall_visc;    // 1: walls exert viscous forces (no-slip), 0: free slip
-};
-
 // With more than one material: each material's constants, the table of the artificial viscosity's
 // alpha_IJ cbar_IJ (nmat x nmat, row-major) and each material's laminar nu (scaled as k.nu).
 struct MaterialConstants {
@@ -319,120 +305,6 @@ struct MaterialConstants {
   std::vector<real> avisc;
   std::vector<real> nu;
 };
-
-// What a pair of two materials' particles reads besides the single-material terms' inputs (the
-// `pair_coeff I J` of the pair): whether both are of one material, the artificial viscosity's
-// alpha_ab cbar_ab, the laminar model's two kinematic viscosities.
-struct PairCoeffs {
-  real same;        // 1: one material (density diffusion acts), 0: an interface
-  real avisc;       // (alpha_a + alpha_b)/2 (c_a + c_b)/2
-  real nu_i, nu_j;  // laminar: mu = rho nu on each side
-};
-
-// The terms of one pair (a, b) with dx = x_a - x_b, u_ab = u_a - u_b, uv the velocity differences
-// the viscous term sees (a - b and b - a; with Adami no-slip walls the wall's side is its ghost
-// velocity), g_ab = g_a + g_b (Antuono's density gradients): continuity (12c), pressure gradient (5),
-// viscosity and density diffusion (19), written once for both particles. a's share is that of
-// a fluid particle (AFluid) or of a dynamic boundary particle (continuity from the fluid); b's
-// share (Both) comes from the same brackets with grad_b W_ba = -grad_a W_ab and the roles of the
-// masses swapped, masked by b's kind: a wall b takes the continuity of the dynamic condition
-// (dbc = 1) or nothing. Fluid-only terms carry the `fluid` flag of the partner; terms that are
-// off have zero coefficients, so the loops that call this have no branches and vectorise.
-// Multi: the pair's coefficients come from the two materials (PairCoeffs; docs/formulations.md,
-// "Two or more materials").
-template <int D>
-struct PairOut {
-  real dr_a, dr_b, vs;
-  Vec<D> acc_a, acc_b;
-};
-
-// Continuity of a pair for particle i: m_j u_ij.grad_i W_ij (seed eq. 12c); with more than one
-// material rho_i V_j u_ij.grad_i W_ij (Colagrossi & Landrini 2003, sec. 2), which is the same
-// within a material and does not weigh a neighbour of the other material by its mass.
-template <int D, bool Multi>
-SEICHE_HD inline real pair_continuity(real m_j, real rho_i, real rho_j, const Vec<D>& u, const Vec<D>& gW) {
-  if constexpr (Multi) return rho_i * (m_j / rho_j) * dot(u, gW);
-  else return continuity_term<D>(m_j, u, gW);
-}
-
-// One particle's share of a pair: i the particle, j its partner, gW = grad_i W_ij, dx = x_i - x_j,
-// u and uv the velocity differences i - j (uv: the one the viscous term sees), g = g_i + g_j,
-// q = r^2 F, drho_ji = rho_j - rho_i less its hydrostatic part, fluid_j the partner's flag, visc_w
-// its viscous weight (walls: 1 no-slip, 0 free slip); pc the pair's coefficients (Multi).
-template <int D, bool Laminar, bool Antuono, bool Repulsive, bool Multi>
-SEICHE_HD inline void pair_share(const RatesConstants& k, const PairCoeffs& pc, const Vec<D>& gW, const Vec<D>& dx,
-                                 const Vec<D>& u, const Vec<D>& uv, const Vec<D>& g, real r2, real q, real m_j,
-                                 real rho_i, real rho_j, real pr2_i, real pr2_j, real fluid_j, real visc_w, real drho_ji,
-                                 real& dr, Vec<D>& acc) {
-  dr = pair_continuity<D, Multi>(m_j, rho_i, rho_j, u, gW);
-  real f;
-  if constexpr (Multi) f = pressure_gradient_factor_interface(m_j, pr2_i, pr2_j, rho_i, rho_j);
-  else f = pressure_gradient_factor(m_j, pr2_i, pr2_j);
-  if constexpr (Repulsive) {
-    dr *= fluid_j;
-    f *= fluid_j;
-  }
-  Vec<D> lam = Vec<D>::zero();
-  if constexpr (Laminar) {
-    if constexpr (Multi)
-      lam = uv * (visc_w * laminar_viscosity_factor_mu(m_j, rho_i * pc.nu_i, rho_j * pc.nu_j, rho_i, rho_j, q, r2, k.eta2));
-    else
-      lam = uv * (visc_w * laminar_viscosity_factor(m_j, k.nu, rho_i, rho_j, q, r2, k.eta2));
-  } else {
-    if constexpr (Multi)
-      f += visc_w * artificial_viscosity_factor(m_j, pc.avisc, k.h, real(1), rho_i, rho_j, dot(uv, dx), r2, k.eta2);
-    else
-      f += visc_w * artificial_viscosity_factor(m_j, k.alpha, k.h, k.c0, rho_i, rho_j, dot(uv, dx), r2, k.eta2);
-  }
-  const real V_j = m_j / rho_j;
-  real diff = diffusion_molteni(k.delta_h_c0, V_j, drho_ji, q, r2, k.eta2);
-  if constexpr (Antuono) diff -= k.delta_h_c0 * V_j * dot(g, gW);
-  if constexpr (Multi) dr += fluid_j * pc.same * diff;  // within a material only
-  else dr += fluid_j * diff;
-  acc = gW * f + lam;
-}
-
-template <int D, class K, bool Laminar, bool Antuono, bool Repulsive, bool AFluid, bool Both, bool Multi>
-SEICHE_HD inline PairOut<D> wcsph_pair(const K& kn, const RatesConstants& k, const PairCoeffs& pc, const Vec<D>& grav,
-                                       real dbc, Vec<D> dx, Vec<D> u_ab, Vec<D> uv_ab, Vec<D> uv_ba, Vec<D> g_ab, real r2,
-                                       real m_a, real m_b, real fl_b, real rho_a, real rho_b, real pr2_a, real pr2_b) {
-  PairOut<D> o;
-  const real F = kn.F(std::sqrt(r2));
-  const Vec<D> gW = dx * F;
-  const real fl_a = AFluid ? real(1) : real(0);
-  const real q = r2 * F;
-  o.vs = (AFluid ? real(1) : fl_b) * advection_speed_term(k.h, dot(u_ab, dx), r2, k.eta2);
-  // rho_b - rho_a less its hydrostatic part, and the same seen from b (the hydrostatic series is
-  // not odd in x, so it is evaluated for each side).
-  const real x = k.x_per_gr * dot(grav, -dx);
-  const real rho_ba = rho_b - rho_a;
-  if constexpr (AFluid) {
-    pair_share<D, Laminar, Antuono, Repulsive, Multi>(
-        k, pc, gW, dx, u_ab, uv_ab, g_ab, r2, q, m_b, rho_a, rho_b, pr2_a, pr2_b, fl_b,
-        fl_b + (real(1) - fl_b) * k.wall_visc,
-        rho_ba - k.fourtakas * hydrostatic_density_difference_series(x, k.c1, k.c2), o.dr_a, o.acc_a);
-  } else {
-    // dynamic boundary (Crespo et al. 2007): from the fluid
-    o.dr_a = fl_b * pair_continuity<D, Multi>(m_b, rho_a, rho_b, u_ab, gW);
-    o.acc_a = Vec<D>::zero();
-  }
-  if constexpr (Both) {
-    real dr;
-    Vec<D> acc;
-    const PairCoeffs pc_b{pc.same, pc.avisc, pc.nu_j, pc.nu_i};
-    pair_share<D, Laminar, Antuono, Repulsive, Multi>(
-        k, pc_b, -gW, -dx, -u_ab, uv_ba, g_ab, r2, q, m_a, rho_b, rho_a, pr2_b, pr2_a, fl_a,
-        AFluid ? real(1) : k.wall_visc,
-        -rho_ba - k.fourtakas * hydrostatic_density_difference_series(-x, k.c1, k.c2), dr, acc);
-    // A wall b takes the continuity of the dynamic condition (dbc = 1) from a fluid a, or nothing.
-    o.dr_b = fl_b * dr + (real(1) - fl_b) * dbc * fl_a * pair_continuity<D, Multi>(m_a, rho_b, rho_a, u_ab, gW);
-    o.acc_b = acc * fl_b;
-  } else {
-    o.dr_b = 0;
-    o.acc_b = Vec<D>::zero();
-  }
-  return o;
-}
 
 // What the pair loops read: the stage's arrays and the pass's constants, as local values (read
 // through a closure, GCC re-loads them in every vector lane, gathers, instead of hoisting them).
@@ -568,18 +440,17 @@ real rates_pass(const CellList<D>& cells, ParticleSet<D>& ps, const PairStage<D>
   }
   const std::size_t np = ps.size();
   const Vec<D> grav = gravity;
-#pragma omp parallel for schedule(static) if (np >= parallel_min_particles)
-  for (std::size_t i = 0; i < np; ++i) {
+  Exec::for_each_index(np, parallel_min_particles, [&](std::size_t i) {
     ps.acc[i] = ps.is_fluid(i) ? grav : Vec<D>::zero();
     ps.drho[i] = 0;
-  }
+  });
   // Two neighbour lists per thread: the pairs evaluated for both and those for a alone.
-  buffers.resize(std::max(buffers.size(), 2 * static_cast<std::size_t>(omp_get_max_threads())));
-  std::vector<PassTally> tally(static_cast<std::size_t>(omp_get_max_threads()));
+  buffers.resize(std::max(buffers.size(), 2 * static_cast<std::size_t>(Exec::max_threads())));
+  std::vector<PassTally> tally(static_cast<std::size_t>(Exec::max_threads()));
 
   for_each_particle_half(cells, symmetric, [&](std::uint32_t a, const NeighborRange<D>* H, int nh,
                                                const NeighborRange<D>* Fr, int nf) {
-    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t t = static_cast<std::size_t>(Exec::thread());
     NeighborBuffer<D>& both = buffers[2 * t];
     NeighborBuffer<D>& own = buffers[2 * t + 1];
     real xa[D];
@@ -722,15 +593,16 @@ TimeStepLimits Wcsph<D>::evaluate(const CellList<D>& cells, ParticleSet<D>& ps, 
     const bool antuono = s_.diffusion == DiffusionKind::Antuono && !riemann;
     {
       ScopedTimer timer(slot(&StageTimes::integration));
-#pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
-      for (std::size_t i = 0; i < n; ++i)
+      Exec::for_each_index(n, parallel_min_particles, [&](std::size_t i) {
         if (ps.is_fluid(i) || !adami) ps.p[i] = mats[ps.material[i]].eos().pressure(ps.rho[i]);  // its material's
+      });
     }
-    buffers_.resize(std::max(buffers_.size(), static_cast<std::size_t>(omp_get_max_threads())));
+    buffers_.resize(std::max(buffers_.size(), static_cast<std::size_t>(Exec::max_threads())));
     {
       ScopedTimer timer(slot(&StageTimes::pairs));
       fill_stage(stage_, ps, adami || riemann, adami && s_.no_slip, antuono, multi);
     }
+    halo(HaloPoint::Staged);
     if (adami) {
       ScopedTimer timer(slot(&StageTimes::boundary));
       group_accel_.assign(std::max<std::size_t>(motions_.size(), 1), Vec<D>::zero());
@@ -738,11 +610,13 @@ TimeStepLimits Wcsph<D>::evaluate(const CellList<D>& cells, ParticleSet<D>& ps, 
         group_accel_[g] = motions_[g].acceleration(t).template cast<real>();
       adami_wall_pass(cells, ps, stage_, kern, support2, mats, s_.gravity, group_accel_, s_.ghost_velocity,
                       s_.dp, buffers_);
+      halo(HaloPoint::WallState);
     }
     ScopedTimer timer(slot(&StageTimes::pairs));
     if (antuono) {
       if (multi) density_gradient_pass<D, true>(cells, ps, stage_, kern, support2, buffers_);
       else density_gradient_pass<D, false>(cells, ps, stage_, kern, support2, buffers_);
+      halo(HaloPoint::DensityGradient);
     }
 
     TimeStepLimits lim;
@@ -757,10 +631,8 @@ TimeStepLimits Wcsph<D>::evaluate(const CellList<D>& cells, ParticleSet<D>& ps, 
       wall_guard_pass(cells, ps, s_.guard_strength, static_cast<real>(kGuardRadius) * s_.dp,
                       [&](std::uint32_t a, const Vec<D>& f) { ps.acc[a] += f; });
     }
-    real amax2 = 0;
-#pragma omp parallel for schedule(static) reduction(max : amax2) if (n >= parallel_min_particles)
-    for (std::size_t i = 0; i < n; ++i)
-      if (ps.is_fluid(i)) amax2 = std::max(amax2, norm2(ps.acc[i]));
+    const real amax2 = Exec::reduce_max(n, parallel_min_particles, real(0),
+                                        [&](std::size_t i) { return ps.is_fluid(i) ? norm2(ps.acc[i]) : real(0); });
     lim.max_accel = std::sqrt(amax2);
     return lim;
   });

@@ -20,6 +20,7 @@
 #include "seiche/physics/riemann.hpp"
 #include "seiche/physics/time_step.hpp"
 #include "seiche/neighbors/neighbor_buffer.hpp"
+#include "seiche/schemes/halo.hpp"
 #include "seiche/schemes/pair_stage.hpp"
 
 namespace seiche {
@@ -113,6 +114,10 @@ class Wcsph {
   // Where the passes add their wall-clock time (nullptr: not timed).
   void set_timers(StageTimes* t) { times_ = t; }
 
+  // Called at each point of an evaluation where a distributed run brings its halo up to date
+  // (schemes/halo.hpp); none on one process.
+  void set_halo_hook(HaloHook<D> h) { halo_ = std::move(h); }
+
   // Pairs seen by the rates pass since construction: candidates tested (from the cells),
   // neighbours within the support (each particle's, itself included) and pair evaluations (a pair
   // evaluated once for both particles counts once), summed over the particles that compute rates.
@@ -126,7 +131,11 @@ class Wcsph {
 
  private:
   double* slot(double StageTimes::*m) const { return times_ ? &(times_->*m) : nullptr; }
+  void halo(HaloPoint at) const {
+    if (halo_) halo_(at, stage_);
+  }
   StageTimes* times_ = nullptr;
+  HaloHook<D> halo_;
   mutable PairStage<D> stage_;  // reused between evaluations: no allocation per step
   mutable std::vector<NeighborBuffer<D>> buffers_;  // one per thread
   mutable std::vector<Vec<D>> group_accel_;         // acceleration of each block's walls
