@@ -24,6 +24,7 @@ seiche_test(unit_tests unit
   unit/geometry_test.cpp
   unit/case_parse_test.cpp
   unit/case_keys_test.cpp
+  unit/wave_theory_test.cpp
   unit/checkpoint_test.cpp
   unit/particle_estimate_test.cpp
   unit/integrator_rates_test.cpp
@@ -55,6 +56,7 @@ seiche_test(physics_tests physics
   physics/pair_counts_test.cpp
   physics/symmetric_pairs_test.cpp
   physics/halo_hook_test.cpp
+  physics/wave_flume_test.cpp
   physics/two_layer_test.cpp)
 
 add_subdirectory(cli)

@@ -1,7 +1,11 @@
 #pragma once
 // Prescribed motion of a wall block: displacement d(t) from its initial position, its
 // velocity and acceleration. Translation only. A sliding wall keeps its place but its surface
-// moves with a constant velocity (a lid or a belt: the driven lid of a cavity, Couette flow).
+// moves with a constant velocity (a lid or a belt: the driven lid of a cavity, Couette flow). A
+// piston wave maker is a sinusoidal translation along x whose amplitude grows from zero over
+// `ramp` seconds (a half-cosine ramp, so that the paddle starts without a jump in velocity or
+// acceleration); the case reader sets its amplitude from the wave it is to make
+// (boundaries/wave_theory.hpp).
 
 #include <cmath>
 #include <numbers>
@@ -10,7 +14,7 @@
 
 namespace seiche {
 
-enum class MotionKind { None, Linear, Sinusoidal, Sliding };
+enum class MotionKind { None, Linear, Sinusoidal, Sliding, PistonWave };
 
 struct MotionSpec {
   MotionKind kind = MotionKind::None;
@@ -19,6 +23,8 @@ struct MotionSpec {
   double frequency = 0;             // Hz
   double phase = 0;                 // rad
   double start = 0;                 // s: at rest before this time
+  double ramp = 0;                  // s: piston wave, the time over which the amplitude grows to its own
+  double wave_height = 0, period = 0, water_depth = 0;  // piston wave: the target wave (m, s, m)
   bool operator==(const MotionSpec&) const = default;
 };
 
@@ -29,15 +35,31 @@ struct Motion {
 
   bool moving() const { return s.kind != MotionKind::None; }
 
+  // The ramp r(tau) of a piston wave and its first two derivatives: 1 - cos from 0 to 1 over
+  // `ramp` seconds, then 1.
+  void ramp_of(double tau, double& r, double& dr, double& ddr) const {
+    if (s.kind != MotionKind::PistonWave || tau >= s.ramp) {
+      r = 1, dr = 0, ddr = 0;
+      return;
+    }
+    const double a = std::numbers::pi / s.ramp;
+    r = 0.5 * (1 - std::cos(a * tau));
+    dr = 0.5 * a * std::sin(a * tau);
+    ddr = 0.5 * a * a * std::cos(a * tau);
+  }
+  bool oscillates() const { return s.kind == MotionKind::Sinusoidal || s.kind == MotionKind::PistonWave; }
+
   Vec<D, double> displacement(double t) const {
     Vec<D, double> d = Vec<D, double>::zero();
     const double tau = t - s.start;
     if (tau <= 0) return d;
     if (s.kind == MotionKind::Linear) {
       for (int i = 0; i < D; ++i) d[i] = s.velocity[i] * tau;
-    } else if (s.kind == MotionKind::Sinusoidal) {
+    } else if (oscillates()) {
+      double r, dr, ddr;
+      ramp_of(tau, r, dr, ddr);
       const double w = 2 * std::numbers::pi * s.frequency;
-      const double f = std::sin(w * tau + s.phase) - std::sin(s.phase);
+      const double f = r * (std::sin(w * tau + s.phase) - std::sin(s.phase));
       for (int i = 0; i < D; ++i) d[i] = s.amplitude[i] * f;
     }
     return d;
@@ -48,9 +70,11 @@ struct Motion {
     if (tau < 0) return v;
     if (s.kind == MotionKind::Linear || s.kind == MotionKind::Sliding) {
       for (int i = 0; i < D; ++i) v[i] = s.velocity[i];
-    } else if (s.kind == MotionKind::Sinusoidal) {
+    } else if (oscillates()) {
+      double r, dr, ddr;
+      ramp_of(tau, r, dr, ddr);
       const double w = 2 * std::numbers::pi * s.frequency;
-      const double f = w * std::cos(w * tau + s.phase);
+      const double f = r * w * std::cos(w * tau + s.phase) + dr * (std::sin(w * tau + s.phase) - std::sin(s.phase));
       for (int i = 0; i < D; ++i) v[i] = s.amplitude[i] * f;
     }
     return v;
@@ -58,9 +82,12 @@ struct Motion {
   Vec<D, double> acceleration(double t) const {
     Vec<D, double> a = Vec<D, double>::zero();
     const double tau = t - s.start;
-    if (tau < 0 || s.kind != MotionKind::Sinusoidal) return a;
+    if (tau < 0 || !oscillates()) return a;
+    double r, dr, ddr;
+    ramp_of(tau, r, dr, ddr);
     const double w = 2 * std::numbers::pi * s.frequency;
-    const double f = -w * w * std::sin(w * tau + s.phase);
+    const double sn = std::sin(w * tau + s.phase), cs = std::cos(w * tau + s.phase);
+    const double f = -r * w * w * sn + 2 * dr * w * cs + ddr * (sn - std::sin(s.phase));
     for (int i = 0; i < D; ++i) a[i] = s.amplitude[i] * f;
     return a;
   }

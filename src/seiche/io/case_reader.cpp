@@ -9,10 +9,12 @@
 #include <limits>
 #include <tuple>
 #include <map>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "seiche/boundaries/wave_theory.hpp"
 #include "seiche/io/case_schema.hpp"
 #include "seiche/io/expression.hpp"
 
@@ -509,6 +511,39 @@ int material_index(Reader& r, const CaseSpec& c, const std::string& path, const 
   r.fail(path, fmt::format("\"{}\" is not a material of this case; its materials are {}", excerpt(name), material_names(c)));
 }
 
+// A piston wave maker: the paddle's sinusoidal stroke along x from the target wave by Biesel's
+// transfer function (boundaries/wave_theory.hpp), its ramp, and the limits that make no wave.
+void read_piston_wave(Reader& r, const CaseSpec& c, std::size_t i, GeometryBlock& g) {
+  const std::string m = fmt::format("geometry[{}].motion.", i);
+  r.need(m + "wave_height", g);
+  r.need(m + "period", g);
+  r.need(m + "water_depth", g);
+  MotionSpec& s = g.motion;
+  r.read(m + "ramp", g, 2 * s.period);
+  double g_abs = 0;
+  for (int d = 0; d < c.dim; ++d) g_abs += c.gravity[d] * c.gravity[d];
+  g_abs = std::sqrt(g_abs);
+  if (!(g_abs > 0)) r.fail(m + "type", "a wave maker needs gravity (physics.gravity): water waves are gravity waves");
+  if (std::abs(c.gravity[0]) > 1e-12 * g_abs)
+    r.fail(m + "type", "the piston moves along x: gravity must have no x component");
+  const double omega = 2 * std::numbers::pi / s.period;
+  const double k = wave_number(omega, s.water_depth, g_abs), kh = k * s.water_depth;
+  const double L = 2 * std::numbers::pi / k;
+  const double limit = 0.142 * std::tanh(kh) * L;
+  if (s.wave_height > limit)
+    r.fail(m + "wave_height", fmt::format("{:g} m breaks: the steepest wave of period {:g} s in {:g} m of water "
+                                          "(L = {:.4g} m) is H = 0.142 tanh(kh) L = {:.4g} m (Miche 1944)",
+                                          s.wave_height, s.period, s.water_depth, L, limit));
+  const double stroke = s.wave_height / piston_height_over_stroke(kh);
+  s.amplitude[0] = 0.5 * stroke;
+  s.amplitude[1] = s.amplitude[2] = 0;
+  s.frequency = 1 / s.period;
+  s.phase = 0;
+  r.derived(m + "wavelength", fmt::format("{:.6g}", L));
+  r.derived(m + "kh", fmt::format("{:.6g}", kh));
+  r.derived(m + "stroke", fmt::format("{:.6g}", stroke));
+}
+
 void read_geometry(Reader& r, CaseSpec& c) {
   const std::size_t n = r.table_count("geometry");
   if (n == 0) r.fail("geometry", "the case has no [[geometry]] blocks: add at least one fluid block");
@@ -598,11 +633,13 @@ void read_geometry(Reader& r, CaseSpec& c) {
         r.need(m + "frequency", g);
         r.read(m + "phase", g);
       }
+      if (type == "piston_wave") read_piston_wave(r, c, i, g);
       if (type != "none") r.read(m + "start", g);
       const std::set<std::string> keys_of_type =
           (type == "linear" || type == "sliding") ? std::set<std::string>{"type", "velocity", "start"}
-          : type == "sinusoidal" ? std::set<std::string>{"type", "amplitude", "frequency", "phase", "start"}
-                                 : std::set<std::string>{"type"};
+          : type == "sinusoidal"  ? std::set<std::string>{"type", "amplitude", "frequency", "phase", "start"}
+          : type == "piston_wave" ? std::set<std::string>{"type", "wave_height", "period", "water_depth", "ramp", "start"}
+                                  : std::set<std::string>{"type"};
       if (const toml::node* mt = r.node(p + "motion"); mt && mt->is_table())
         for (auto&& [k, v] : *mt->as_table())
           if (!keys_of_type.count(std::string(k.str())))

@@ -459,13 +459,32 @@ std::vector<KeySpec> make_schema() {
   s.push_back(lands(defaults_to(range(key("geometry[].seed", VT::Integer, "", "-", "Fluid blocks with a jitter: its random seed."), 0, 2147483647), 1LL), &GeometryBlock::seed));
   s.push_back(one_of_at<GeometryBlock>(defaults_to(choices(key("geometry[].motion.type", VT::String, "", "",
                           "Wall blocks: prescribed motion: `none`, `linear` (translation at constant velocity), `sinusoidal` "
-                          "(d(t) = A [sin(2 pi f (t - t0) + phase) - sin(phase)]) or `sliding` (the wall stays in place but "
-                          "its surface moves at `velocity`: a driven lid, a belt)."),
-                      {"none", "linear", "sinusoidal", "sliding"}), std::string("none")), {MotionKind::None, MotionKind::Linear, MotionKind::Sinusoidal, MotionKind::Sliding}, [](GeometryBlock& t) -> auto& { return t.motion.kind; }));
+                          "(d(t) = A [sin(2 pi f (t - t0) + phase) - sin(phase)]), `sliding` (the wall stays in place but "
+                          "its surface moves at `velocity`: a driven lid, a belt) or `piston_wave` (a piston wave maker: "
+                          "the block moves along x with the stroke that makes a regular wave of `wave_height` and "
+                          "`period` in `water_depth`, by first-order theory, its amplitude ramped up over `ramp`)."),
+                      {"none", "linear", "sinusoidal", "sliding", "piston_wave"}), std::string("none")), {MotionKind::None, MotionKind::Linear, MotionKind::Sinusoidal, MotionKind::Sliding, MotionKind::PistonWave}, [](GeometryBlock& t) -> auto& { return t.motion.kind; }));
   s.push_back(per_dim(key("geometry[].motion.velocity", VT::RealArray, "zero", "m/s", "Linear and sliding motion: velocity.")));
   s.push_back(per_dim(key("geometry[].motion.amplitude", VT::RealArray, "zero", "m", "Sinusoidal motion: amplitude vector A.")));
   s.push_back(lands_at<GeometryBlock>(at_most(positive(key("geometry[].motion.frequency", VT::Real, "", "Hz", "Sinusoidal motion: frequency f.")), 1e6), [](GeometryBlock& t) -> auto& { return t.motion.frequency; }));
   s.push_back(lands_at<GeometryBlock>(defaults_to(key("geometry[].motion.phase", VT::Real, "", "rad", "Sinusoidal motion: phase."), 0.0), [](GeometryBlock& t) -> auto& { return t.motion.phase; }));
+  s.push_back(lands_at<GeometryBlock>(at_most(positive(key("geometry[].motion.wave_height", VT::Real, "", "m",
+                  "Piston wave maker: height H of the regular wave to make. The paddle moves along x with the "
+                  "stroke S = H / (H/S) of Biesel's first-order transfer function, H/S = 2 (cosh 2kh - 1) / "
+                  "(sinh 2kh + 2kh) (Dean & Dalrymple 1991, eq. 6.20), k from the dispersion relation "
+                  "omega^2 = g k tanh kh; `seiche check` shows the stroke and the wavelength. Refused above the "
+                  "breaking limit H/L = 0.142 tanh kh (Miche 1944).")), 1e3),
+                  [](GeometryBlock& t) -> auto& { return t.motion.wave_height; }));
+  s.push_back(lands_at<GeometryBlock>(at_most(positive(key("geometry[].motion.period", VT::Real, "", "s",
+                  "Piston wave maker: period T of the wave.")), 1e4),
+                  [](GeometryBlock& t) -> auto& { return t.motion.period; }));
+  s.push_back(lands_at<GeometryBlock>(at_most(positive(key("geometry[].motion.water_depth", VT::Real, "", "m",
+                  "Piston wave maker: still-water depth h in front of the paddle.")), 1e4),
+                  [](GeometryBlock& t) -> auto& { return t.motion.water_depth; }));
+  s.push_back(lands_at<GeometryBlock>(at_most(nonnegative(key("geometry[].motion.ramp", VT::Real, "2 periods", "s",
+                  "Piston wave maker: the time over which the paddle's amplitude grows from zero to its own "
+                  "(a half-cosine ramp: no jump in the paddle's velocity or acceleration).")), 1e6),
+                  [](GeometryBlock& t) -> auto& { return t.motion.ramp; }));
   s.push_back(lands_at<GeometryBlock>(defaults_to(nonnegative(key("geometry[].motion.start", VT::Real, "", "s", "Time t0 at which the motion starts.")), 0.0), [](GeometryBlock& t) -> auto& { return t.motion.start; }));
   // [output]
   s.push_back(lands(key("output.directory", VT::String, "results/<case.name>", "",

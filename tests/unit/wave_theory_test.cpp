@@ -1,0 +1,99 @@
+// Linear wave theory for wave makers (boundaries/wave_theory.hpp) against its limits, and the
+// piston wave maker's motion (boundaries/motion.hpp): velocity and acceleration are the
+// derivatives of the displacement through the ramp and after it; the case reader's stroke.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "seiche/boundaries/motion.hpp"
+#include "seiche/boundaries/wave_theory.hpp"
+#include "seiche/io/case_reader.hpp"
+#include "tiny_case.hpp"
+
+using namespace seiche;
+
+namespace {
+constexpr double g = 9.81, pi = std::numbers::pi;
+}
+
+TEST(WaveTheory, DispersionRelationAndItsLimits) {
+  for (double h : {0.05, 0.5, 5.0, 500.0})
+    for (double T : {0.5, 1.21, 4.0, 20.0}) {
+      const double w = 2 * pi / T, k = wave_number(w, h, g);
+      EXPECT_NEAR(g * k * std::tanh(k * h), w * w, 1e-10 * w * w) << "h " << h << " T " << T;
+    }
+  // Deep water (kh >> 1): k = omega^2 / g; shallow (kh << 1): k = omega / sqrt(g h).
+  const double w = 2 * pi / 1.0;
+  EXPECT_NEAR(wave_number(w, 100.0, g), w * w / g, 1e-9 * w * w / g);
+  const double ws = 2 * pi / 100.0, hs = 0.1;
+  EXPECT_NEAR(wave_number(ws, hs, g), ws / std::sqrt(g * hs), 1e-3 * ws / std::sqrt(g * hs));
+  EXPECT_THROW(wave_number(0, 1, g), std::invalid_argument);
+}
+
+TEST(WaveTheory, BieselTransferFunctionsLimits) {
+  // Shallow water: the piston's H/S -> kh, the bed-hinged flap's -> kh / 2; deep water: both -> 2.
+  for (double kh : {1e-3, 1e-2}) {
+    EXPECT_NEAR(piston_height_over_stroke(kh), kh, 1e-3 * kh);
+    EXPECT_NEAR(flap_height_over_stroke(kh), kh / 2, 1e-3 * kh);
+  }
+  EXPECT_NEAR(piston_height_over_stroke(20.0), 2.0, 1e-3);
+  EXPECT_NEAR(flap_height_over_stroke(20.0), 2.0, 0.11);  // 2 - 2/kh
+  // More wave per stroke as kh grows; the flap (less water moved) below the piston.
+  double last = 0;
+  for (double kh = 0.1; kh < 6; kh += 0.1) {
+    const double p = piston_height_over_stroke(kh);
+    EXPECT_GT(p, last);
+    EXPECT_LT(flap_height_over_stroke(kh), p);
+    last = p;
+  }
+}
+
+TEST(WaveTheory, PistonMotionDerivativesThroughTheRamp) {
+  Motion<2> m;
+  m.s.kind = MotionKind::PistonWave;
+  m.s.amplitude[0] = 0.02;
+  m.s.frequency = 1 / 1.3;
+  m.s.ramp = 2.6;
+  m.s.start = 0.5;
+  EXPECT_EQ(m.displacement(0.4)[0], 0.0) << "at rest before the start";
+  EXPECT_EQ(m.velocity(0.5)[0], 0.0) << "the ramp starts from rest";
+  EXPECT_EQ(m.acceleration(0.5)[0], 0.0) << "and without a jump in acceleration";
+  const double e = 1e-5;
+  for (double t = 0.6; t < 6; t += 0.37) {
+    const double v_fd = (m.displacement(t + e)[0] - m.displacement(t - e)[0]) / (2 * e);
+    const double a_fd = (m.velocity(t + e)[0] - m.velocity(t - e)[0]) / (2 * e);
+    EXPECT_NEAR(m.velocity(t)[0], v_fd, 1e-7) << "t " << t;
+    EXPECT_NEAR(m.acceleration(t)[0], a_fd, 1e-6) << "t " << t;
+    EXPECT_EQ(m.displacement(t)[1], 0.0);
+  }
+  // After the ramp, the full sinusoid.
+  const double t = 4.0, w = 2 * pi * m.s.frequency;
+  EXPECT_NEAR(m.displacement(t)[0], 0.02 * std::sin(w * (t - 0.5)), 1e-15);
+}
+
+TEST(WaveTheory, CaseReaderSetsTheStrokeAndRefusesABreakingWave) {
+  const std::string paddle = R"(
+[[geometry]]
+shape = "box"
+kind = "wall"
+min = [-0.2, 0.0]
+max = [-0.1, 0.6]
+motion = { type = "piston_wave", wave_height = 0.05, period = 1.5, water_depth = 0.4 }
+)";
+  const CaseSpec c = read_case_text(test::kTinyCase + paddle, "flume.toml");
+  const MotionSpec& s = c.geometry[1].motion;
+  EXPECT_EQ(s.kind, MotionKind::PistonWave);
+  const double k = wave_number(2 * pi / 1.5, 0.4, 9.81);
+  EXPECT_NEAR(2 * s.amplitude[0] * piston_height_over_stroke(k * 0.4), 0.05, 1e-12) << "stroke S = H / (H/S)";
+  EXPECT_DOUBLE_EQ(s.frequency, 1 / 1.5);
+  EXPECT_DOUBLE_EQ(s.ramp, 3.0) << "two periods by default";
+  std::string steep = test::kTinyCase + paddle;
+  steep.replace(steep.find("wave_height = 0.05"), 18, "wave_height = 0.30");
+  try {
+    read_case_text(steep, "flume.toml");
+    ADD_FAILURE() << "a breaking wave was accepted";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("Miche"), std::string::npos) << err.what();
+  }
+}
