@@ -8,9 +8,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <random>
 #include <regex>
 
+#include "../common/momentum_check.hpp"
 #include "seiche/geometry/build_particles.hpp"
 #include "seiche/geometry/lattice_fill.hpp"
 #include "seiche/io/case_reader.hpp"
@@ -373,42 +373,7 @@ hydrostatic = false
   opt.log = nullptr;
   opt.write_outputs = false;
   Simulation<2> sim(c, opt);
-  auto& ps = sim.particles();
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> U(-1, 1);
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    ps.vel[i] = Vec<2>{{real(0.3 * U(rng)), real(0.3 * U(rng))}};
-    ps.rho[i] = real((ps.material[i] == 0 ? 1000 : 1300) * (1 + 0.01 * U(rng)));
-  }
-  auto momentum = [&](double& px, double& py, double& scale) {
-    px = py = scale = 0;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-      px += double(ps.mass[i]) * ps.vel[i][0];
-      py += double(ps.mass[i]) * ps.vel[i][1];
-      scale += double(ps.mass[i]) * norm(ps.vel[i]);
-    }
-  };
-  double px0, py0, s0;
-  momentum(px0, py0, s0);
-  sim.initial_time_step();
-  double fx = 0, fy = 0, fs = 0;
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    fx += double(ps.mass[i]) * ps.acc[i][0];
-    fy += double(ps.mass[i]) * ps.acc[i][1];
-    fs += double(ps.mass[i]) * norm(ps.acc[i]);
-  }
-  ASSERT_GT(fs, 0.0);
-  const double tol = sizeof(real) == 4 ? 1e-5 : 1e-12;
-  std::printf("%s: net force %.3g, %.3g of sum |m a|\n", what, fx / fs, fy / fs);
-  EXPECT_LT(std::fabs(fx) / fs, tol);
-  EXPECT_LT(std::fabs(fy) / fs, tol);
-  for (int k = 0; k < 60; ++k) sim.step();
-  double px, py, s;
-  momentum(px, py, s);
-  EXPECT_EQ(ps.size(), 400u);
-  EXPECT_LT(std::fabs(px - px0) / s0, 20 * tol);
-  EXPECT_LT(std::fabs(py - py0) / s0, 20 * tol);
-  EXPECT_GT(std::fabs(s - s0) / s0, 1e-6);  // the flow did evolve
+  seiche::test::expect_momentum_conserved(sim, 7, [](int m) { return m == 0 ? 1000.0 : 1300.0; }, 400, what);
 }
 
 }  // namespace
