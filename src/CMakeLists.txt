@@ -5,6 +5,7 @@ add_library(seiche_core
   seiche/schemes/wcsph.cpp
   seiche/schemes/riemann_rates.cpp
   seiche/schemes/isph.cpp
+  seiche/schemes/isph_pressure.cpp
   seiche/schemes/shifting.cpp
   seiche/boundaries/free_surface.cpp
   seiche/integrators/integrator.cpp

@@ -51,5 +51,8 @@ seiche_test(physics_tests physics
   physics/pair_counts_test.cpp
   physics/symmetric_pairs_test.cpp)
 
+# Its own executable: it takes the place of malloc for the whole process (to count allocations).
+seiche_test(allocation_tests physics physics/isph_allocation_test.cpp)
+
 add_subdirectory(cli)
 add_subdirectory(validation)

@@ -1,5 +1,5 @@
 // The Laplacian of the pressure Poisson equation (physics/ppe.hpp), one row per particle as
-// schemes/isph.cpp assembles it: on a lattice's interior the row sum_b c_ab (p_a - p_b)
+// fluid_row of schemes/isph_pressure.hpp assembles it: on a lattice's interior the row sum_b c_ab (p_a - p_b)
 // reproduces the Laplacian of a quadratic field and is zero for a linear one; where the
 // support is cut (near the edge of the particle set) only the consistent form, with
 // q = L^T sum_b c_ab (x_a - x_b), is still zero for a linear field.
@@ -28,7 +28,7 @@ struct RowStats {
   double interior_scale = 0, edge_scale = 0;         // max of sum_b |off_b (p_b - p_a)|: the size of the terms
 };
 
-// The Laplacian row of every particle applied to the field f, as in Isph<D>::solve_pressure:
+// The Laplacian row of every particle applied to the field f, as in fluid_row (schemes/isph_pressure.hpp):
 // off_b = -c_ab - V_b q . grad_a W_ab, diag = -sum_b off_b, row = diag p_a + sum_b off_b p_b.
 RowStats laplacian_rows(PpeLaplacian form, double jitter, const std::function<double(double, double)>& f) {
   auto c = make_cloud<2>(kN, kDp, jitter, kSupport, false);

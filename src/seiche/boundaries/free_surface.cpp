@@ -74,12 +74,11 @@ void marrone_flags(const CellList<D>& cells, const ParticleSet<D>& ps, KernelKin
 
 template <int D>
 void detect_free_surface(const CellList<D>& cells, const ParticleSet<D>& ps, KernelKind kernel, real h,
-                         const FreeSurfaceSettings& s, std::vector<std::uint8_t>& flags) {
+                         const FreeSurfaceSettings& s, std::vector<std::uint8_t>& flags, std::vector<real>& ind) {
   if (s.criterion == FreeSurfaceCriterion::Marrone) {
     marrone_flags(cells, ps, kernel, h, s.threshold, flags);
     return;
   }
-  std::vector<real> ind;
   free_surface_indicator(cells, ps, kernel, h, s.criterion, ind);
   const std::size_t n = ps.size();
   flags.resize(n);
@@ -88,9 +87,9 @@ void detect_free_surface(const CellList<D>& cells, const ParticleSet<D>& ps, Ker
 }
 
 template void detect_free_surface<2>(const CellList<2>&, const ParticleSet<2>&, KernelKind, real,
-                                     const FreeSurfaceSettings&, std::vector<std::uint8_t>&);
+                                     const FreeSurfaceSettings&, std::vector<std::uint8_t>&, std::vector<real>&);
 template void detect_free_surface<3>(const CellList<3>&, const ParticleSet<3>&, KernelKind, real,
-                                     const FreeSurfaceSettings&, std::vector<std::uint8_t>&);
+                                     const FreeSurfaceSettings&, std::vector<std::uint8_t>&, std::vector<real>&);
 template void free_surface_indicator<2>(const CellList<2>&, const ParticleSet<2>&, KernelKind, real,
                                         FreeSurfaceCriterion, std::vector<real>&);
 template void free_surface_indicator<3>(const CellList<3>&, const ParticleSet<3>&, KernelKind, real,

@@ -26,10 +26,17 @@ inline real default_free_surface_threshold(FreeSurfaceCriterion c, int dim) {
   return dim == 2 ? real(1.5) : real(2.4);
 }
 
-// flags[i] = 1 for fluid particles at the free surface, 0 otherwise (walls: 0).
+// flags[i] = 1 for fluid particles at the free surface, 0 otherwise (walls: 0). `indicator`: the
+// buffer of the indicator, which a caller that detects every step keeps (no allocation).
 template <int D>
 void detect_free_surface(const CellList<D>& cells, const ParticleSet<D>& ps, KernelKind kernel, real h,
-                         const FreeSurfaceSettings& s, std::vector<std::uint8_t>& flags);
+                         const FreeSurfaceSettings& s, std::vector<std::uint8_t>& flags, std::vector<real>& indicator);
+template <int D>
+void detect_free_surface(const CellList<D>& cells, const ParticleSet<D>& ps, KernelKind kernel, real h,
+                         const FreeSurfaceSettings& s, std::vector<std::uint8_t>& flags) {
+  std::vector<real> indicator;
+  detect_free_surface(cells, ps, kernel, h, s, flags, indicator);
+}
 
 // The indicator itself (div r, or lambda_min for both eigenvalue criteria) of every particle,
 // for tests and output.

@@ -6,8 +6,8 @@
 //   (22c) div(grad p^{n+1} / rho) = div u* / dt           (at r*: physics/ppe.hpp, a sparse system)
 //   (22d) u^{n+1} = u* - dt/rho grad p^{n+1}             (at r*, gradient of seed eq. 5)
 //   (22e) r^{n+1} = r^n + dt (u^n + u^{n+1}) / 2
-// The system is solved with Eigen's BiCGSTAB (or GMRES) and a preconditioner (incomplete LU or
-// Jacobi), starting from the last step's pressure. Free-surface particles (boundaries/
+// The system (schemes/isph_pressure.hpp) is solved with BiCGSTAB (or GMRES) and a preconditioner
+// (incomplete LU or Jacobi), starting from the last step's pressure. Free-surface particles (boundaries/
 // free_surface.hpp) take p = 0. Walls are WCSPH's dummy particles: each wall particle's
 // pressure is the Adami et al. (2012) extrapolation of the fluid's (one row of the same
 // system), and in div u* a wall particle moves as fluid held by that pressure would,
@@ -18,6 +18,7 @@
 // viscosity nu is its laminar equivalent, alpha c0 h / (2 (D + 2)).
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "seiche/boundaries/free_surface.hpp"
@@ -110,6 +111,24 @@ struct PressureSolveStats {
 };
 
 template <int D>
+struct IsphPressureWork;  // schemes/isph_pressure.hpp
+
+// The pressure solve's buffers (schemes/isph_pressure.hpp), kept from step to step so that a step
+// in steady state allocates nothing; a copy of the scheme starts with empty ones.
+template <int D>
+class IsphPressureBuffers {
+ public:
+  IsphPressureBuffers();
+  IsphPressureBuffers(const IsphPressureBuffers&);
+  IsphPressureBuffers& operator=(const IsphPressureBuffers&);
+  ~IsphPressureBuffers();
+  IsphPressureWork<D>& operator*() const { return *p_; }
+
+ private:
+  std::unique_ptr<IsphPressureWork<D>> p_;
+};
+
+template <int D>
 class Isph {
  public:
   Isph(const IsphSettings<D>& s, std::vector<Motion<D>> motions);
@@ -144,7 +163,10 @@ class Isph {
   mutable PressureSolveStats last_;
   mutable std::uint64_t retried_ = 0;
   mutable std::vector<Vec<D>> guard_;  // the wall guard's acceleration of each particle at r^n
+  mutable std::vector<real> surface_indicator_;  // detect_free_surface's buffer
+  IsphPressureBuffers<D> work_;
   IsphSettings<D> s_;
+  std::vector<PressureSolverSettings> retries_;  // retry_settings(s_.solver)
   std::vector<Motion<D>> motions_;
   double full_sum_ = 0;  // C_full of physics/ppe.hpp (PpeSurface::MissingVolume)
 };
