@@ -2,9 +2,6 @@
 
 #include <fmt/format.h>
 #include <unistd.h>
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
 
 #include <omp.h>
 
@@ -89,21 +86,7 @@ const CLI::Validator kThreads(
 // --max-memory in GB, as bytes.
 double memory_bytes(double gb) { return gb * 1e9; }
 
-// A time step allocates and frees buffers of the particle count's size (the pressure system's rows,
-// vectors and matrix among them). By default glibc gives freed blocks of that size back to the
-// system (mmap above its dynamic M_MMAP_THRESHOLD, heap trimming above M_TRIM_THRESHOLD), and the
-// next step faults them in again, page by page: on the ISPH dam break at H/dp = 30 that was a third
-// of the run (docs/performance.md, "Memory the steps give back"). Blocks below 32 MiB (glibc's
-// largest threshold on 64-bit systems) now come from the heap, and up to 1 GiB of freed heap is kept.
-void keep_freed_memory() {
-#if defined(__GLIBC__)
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
-#endif
-}
-
 int main(int argc, char** argv) {
-  keep_freed_memory();
   CLI::App app{"Seiche: smoothed particle hydrodynamics for free-surface flows"};
   app.set_version_flag("--version", std::string("seiche ") + SEICHE_VERSION + " (" + seiche::precision_name +
                                         " precision, OpenMP)");
