@@ -23,7 +23,10 @@ seiche_test(unit_tests unit
   unit/eos_test.cpp
   unit/geometry_test.cpp
   unit/case_parse_test.cpp
+  unit/case_keys_test.cpp
   unit/checkpoint_test.cpp
+  unit/particle_estimate_test.cpp
+  unit/integrator_rates_test.cpp
   unit/momentum_test.cpp
   unit/validation_test.cpp
   unit/riemann_test.cpp
@@ -35,7 +38,8 @@ seiche_test(unit_tests unit
   unit/formulation_parse_test.cpp
   unit/wall_adami_test.cpp
   unit/wall_repulsive_test.cpp
-  unit/wall_guard_test.cpp)
+  unit/wall_guard_test.cpp
+  unit/materials_test.cpp)
 target_link_libraries(unit_tests PRIVATE seiche_validation)
 
 seiche_test(physics_tests physics
@@ -49,7 +53,8 @@ seiche_test(physics_tests physics
   physics/repulsive_wall_test.cpp
   physics/riemann_still_water_test.cpp
   physics/pair_counts_test.cpp
-  physics/symmetric_pairs_test.cpp)
+  physics/symmetric_pairs_test.cpp
+  physics/two_layer_test.cpp)
 
 # Its own executable: it takes the place of malloc for the whole process (to count allocations).
 seiche_test(allocation_tests physics physics/isph_allocation_test.cpp)

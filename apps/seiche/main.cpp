@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "seiche/core/config.hpp"
 #include "seiche/core/error.hpp"
+#include "seiche/core/isa.hpp"
 #include "seiche/io/case_reader.hpp"
 #include "seiche/io/case_schema.hpp"
 #include "seiche/run/progress.hpp"
@@ -87,9 +88,14 @@ const CLI::Validator kThreads(
 double memory_bytes(double gb) { return gb * 1e9; }
 
 int main(int argc, char** argv) {
+  if (const std::string m = seiche::isa_mismatch(); !m.empty()) {
+    std::fprintf(stderr, "error: %s\n", m.c_str());
+    return 1;
+  }
   CLI::App app{"Seiche: smoothed particle hydrodynamics for free-surface flows"};
   app.set_version_flag("--version", std::string("seiche ") + SEICHE_VERSION + " (" + seiche::precision_name +
-                                        " precision, OpenMP)");
+                                        " precision, OpenMP, built for " + seiche::compiled_isa() +
+                                        "; this processor: " + seiche::cpu_isa() + ")");
   app.require_subcommand(1);
 
   std::string case_file;
@@ -116,6 +122,9 @@ int main(int argc, char** argv) {
   check->add_option("--max-memory", max_memory_gb,
                     "Refuse a case whose estimated memory exceeds this many GB (default: the machine's memory)")
       ->check(kPositive);
+  check->add_flag("-v,--verbose", check_opt.verbose, "Also list the cells and every resolved setting with its origin");
+  check->add_option("--threads", check_opt.threads, "OpenMP threads of the timed steps and the wall-time estimate")
+      ->check(kThreads);
   check->add_flag("--build", check_opt.build,
                   "Build the particles even when the estimate is above 4 million (exact counts, time step, cells)");
 

@@ -34,7 +34,9 @@ struct GeometryBlock {
   double jitter = 0;                                 // fluid: random displacement of each particle, at most jitter dp per axis
   long long seed = 1;                                // fluid: the jitter's seed
   MotionSpec motion;                                 // wall: prescribed motion
+  int material = 0;                                  // fluid, wall: row of the case's material table
   std::string key;                                   // "geometry[i]", for messages
+  bool operator==(const GeometryBlock&) const = default;
 };
 
 template <int D>
