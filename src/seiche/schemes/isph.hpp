@@ -115,7 +115,7 @@ template <int D>
 struct IsphPressureWork;  // schemes/isph_pressure.hpp
 
 // The pressure solve's buffers (schemes/isph_pressure.hpp), kept from step to step so that a step
-// in steady state allocates nothing; a copy of the scheme starts with empty ones.
+// in steady state allocates only inside Eigen's solvers; a copy of the scheme starts with empty ones.
 template <int D>
 class IsphPressureBuffers {
  public:

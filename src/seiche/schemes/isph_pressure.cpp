@@ -159,79 +159,6 @@ void compress_rows(const PpeRows& rows, PpeMatrix& A) {
 
 namespace {
 
-// Eigen's internal::bicgstab (Eigen 3.4, IterativeLinearSolvers/BiCGSTAB.h, MPL 2.0; Gael
-// Guennebaud, Desire Nuentsa-Wakam): the same operations in the same order, its vectors kept in
-// `w` in place of allocated on every call. iters: the most iterations in, those done out;
-// tol_error: the relative residual asked for in, reached out.
-template <class Precond>
-void bicgstab(const PpeMatrix& mat, const Eigen::VectorXd& rhs, Eigen::VectorXd& x, const Precond& precond,
-              BicgstabVectors& w, Eigen::Index& iters, double& tol_error) {
-  using std::abs;
-  using std::sqrt;
-  const double tol = tol_error;
-  const Eigen::Index maxIters = iters;
-  const Eigen::Index n = mat.cols();
-  Eigen::VectorXd &r = w.r, &r0 = w.r0, &v = w.v, &p = w.p, &y = w.y, &z = w.z, &s = w.s, &t = w.t;
-  r.resize(n);
-  r0.resize(n);
-  v.resize(n);
-  p.resize(n);
-  y.resize(n);
-  z.resize(n);
-  s.resize(n);
-  t.resize(n);
-
-  r.noalias() = mat * x;  // Eigen's r = rhs - mat * x: the product into a temporary first
-  r = rhs - r;
-  r0 = r;
-  double r0_sqnorm = r0.squaredNorm();
-  const double rhs_sqnorm = rhs.squaredNorm();
-  if (rhs_sqnorm == 0) {  // iters and tol_error left as they came in, as Eigen's are
-    x.setZero();
-    return;
-  }
-  double rho = 1;
-  double alpha = 1;
-  double omega = 1;
-  v.setZero();
-  p.setZero();
-  const double tol2 = tol * tol * rhs_sqnorm;
-  constexpr double eps2 = std::numeric_limits<double>::epsilon() * std::numeric_limits<double>::epsilon();
-  Eigen::Index i = 0;
-  Eigen::Index restarts = 0;
-  while (r.squaredNorm() > tol2 && i < maxIters) {
-    const double rho_old = rho;
-    rho = r0.dot(r);
-    if (abs(rho) < eps2 * r0_sqnorm) {
-      // The new residual vector became too orthogonal to the arbitrarily chosen direction r0:
-      // restart with a new r0.
-      r.noalias() = mat * x;
-      r = rhs - r;
-      r0 = r;
-      rho = r0_sqnorm = r.squaredNorm();
-      if (restarts++ == 0) i = 0;
-    }
-    const double beta = (rho / rho_old) * (alpha / omega);
-    p = r + beta * (p - omega * v);
-    y = precond.solve(p);
-    v.noalias() = mat * y;
-    alpha = rho / r0.dot(v);
-    s = r - alpha * v;
-    z = precond.solve(s);
-    t.noalias() = mat * z;
-    const double tmp = t.squaredNorm();
-    if (tmp > 0)
-      omega = t.dot(s) / tmp;
-    else
-      omega = 0;
-    x += alpha * y + omega * z;
-    r = s - omega * t;
-    ++i;
-  }
-  tol_error = sqrt(r.squaredNorm() / rhs_sqnorm);
-  iters = i;
-}
-
 // One Krylov solve of w.A x = w.b from the guess in w.x with the preconditioner `precond`, which
 // is computed here; ok when it converged (Eigen's Success) to a finite x.
 template <class Precond>
@@ -246,10 +173,13 @@ SolveAttempt solve_with(const PressureSolverSettings& s, Precond& precond, PpeSo
   Eigen::Index iterations = s.max_iterations < 0 ? 2 * w.A.cols() : s.max_iterations;
   double residual = s.tolerance;
   bool converged = true;
-  if (s.solver == LinearSolverKind::GMRES)  // Eigen's GMRES allocates its Krylov basis on every call
+  // Eigen's own algorithms, which allocate their work vectors on every call (BiCGSTAB 10 of the
+  // system's size, GMRES its Krylov basis): iterations and residual are the most and the
+  // tolerance in, what was done and reached out.
+  if (s.solver == LinearSolverKind::GMRES)
     converged = Eigen::internal::gmres(w.A, w.b, w.x, precond, iterations, Eigen::Index(s.gmres_restart), residual);
   else
-    bicgstab(w.A, w.b, w.x, precond, w.bicgstab, iterations, residual);
+    converged = Eigen::internal::bicgstab(w.A, w.b, w.x, precond, iterations, residual);
   a.iterations = static_cast<int>(iterations);
   a.residual = residual;
   a.ok = converged && residual <= s.tolerance && std::isfinite(residual) && w.x.allFinite();

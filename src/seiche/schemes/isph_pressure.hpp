@@ -9,10 +9,11 @@
 //   solve_with_retries         solve_attempt with the settings, then with retry_settings
 //   solve_failure_text         the error of a solve that did not converge
 // Every buffer they use is in IsphPressureWork, which the scheme keeps from step to step and which
-// grows only with the particle count and the neighbour count: in steady state a step allocates
-// nothing here, except inside Eigen's incomplete LU (isph.preconditioner = "ilut") and GMRES (on a
-// retry), which allocate their own work storage on every call (docs/performance.md, "Memory the
-// steps give back"). Included by isph.cpp and isph_pressure.cpp only: it brings in Eigen.
+// grows only with the particle count and the neighbour count. What a step in steady state still
+// allocates is Eigen's: BiCGSTAB's work vectors, GMRES's Krylov basis (on a retry) and the
+// incomplete LU's work storage (isph.preconditioner = "ilut"), new on every call
+// (docs/performance.md, "Memory the steps give back"). Included by isph.cpp and isph_pressure.cpp
+// only: it brings in Eigen.
 
 #include <omp.h>
 
@@ -136,18 +137,12 @@ struct PpeGroupScratch {
   std::vector<double> source, count, seen;
 };
 
-// The vectors of one BiCGSTAB solve (bicgstab in isph_pressure.cpp).
-struct BicgstabVectors {
-  Eigen::VectorXd r, r0, v, p, y, z, s, t;
-};
-
-// The solve: the matrix, right side and solution, the preconditioners and the solver's vectors.
+// The solve: the matrix, right side and solution, and the preconditioners.
 struct PpeSolverWork {
   PpeMatrix A;
   Eigen::VectorXd b, x, x0;  // x0: the guess every retry starts from
   Eigen::DiagonalPreconditioner<double> jacobi;
   Eigen::IncompleteLUT<double> ilut;
-  BicgstabVectors bicgstab;
 };
 
 template <int D>
