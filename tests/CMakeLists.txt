@@ -59,5 +59,8 @@ seiche_test(physics_tests physics
   physics/wave_flume_test.cpp
   physics/two_layer_test.cpp)
 
+# Its own executable: it takes the place of malloc for the whole process (to count allocations).
+seiche_test(allocation_tests physics physics/isph_allocation_test.cpp)
+
 add_subdirectory(cli)
 add_subdirectory(validation)
