@@ -19,7 +19,7 @@ namespace {
 const std::string kBase = test::kTinyHead;
 
 // Geometry that takes the conditional keys of blocks: a hollow wall with a sinusoidal motion,
-// a still wall, a jittered fluid block, and a probe of each kind.
+// a still wall, a jittered fluid block, a probe of each kind and a damping zone.
 const std::string kBlocks = R"(
 [[geometry]]
 shape = "box"
@@ -46,6 +46,9 @@ position = [0.2, 0.1]
 [[probes.level]]
 name = "l1"
 position = [0.2, 0.1]
+[[damping]]
+min = [0.3, 0.0]
+max = [0.5, 0.6]
 )";
 
 // Cases that between them leave every key with a constant default at its default somewhere:
@@ -76,7 +79,8 @@ const std::set<std::string> kResolvedByTheReader = {"fluid.sound_speed", "fluid.
 TEST(CaseKeys, EveryScalarKeySaysWhereItLands) {
   for (const KeySpec& k : case_schema()) {
     if (!is_scalar(k.type) || kResolvedByTheReader.count(k.path)) continue;
-    const int landings = (k.to_case ? 1 : 0) + (k.to_material ? 1 : 0) + (k.to_block ? 1 : 0) + (k.to_probe ? 1 : 0);
+    const int landings = (k.to_case ? 1 : 0) + (k.to_material ? 1 : 0) + (k.to_block ? 1 : 0) + (k.to_probe ? 1 : 0) +
+                         (k.to_damping ? 1 : 0);
     EXPECT_EQ(landings, 1) << k.path;
   }
   for (const std::string& path : kResolvedByTheReader) EXPECT_NE(find_key_spec(path), nullptr) << path;

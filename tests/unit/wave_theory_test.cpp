@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "seiche/boundaries/damping_zone.hpp"
 #include "seiche/boundaries/motion.hpp"
 #include "seiche/boundaries/wave_theory.hpp"
 #include "seiche/io/case_reader.hpp"
@@ -96,4 +97,32 @@ motion = { type = "piston_wave", wave_height = 0.05, period = 1.5, water_depth =
   } catch (const InputError& err) {
     EXPECT_NE(std::string(err.what()).find("Miche"), std::string::npos) << err.what();
   }
+}
+
+TEST(WaveTheory, DampingZoneRelaxesTheFluidAlongItsRamp) {
+  DampingZone z;
+  z.min[0] = 5, z.max[0] = 7, z.min[1] = -1, z.max[1] = 1, z.strength = 10;
+  const double dt = 0.01;
+  EXPECT_EQ(damping_factor<2>(z, Vec<2>{real(4.9), real(0)}, dt), real(1)) << "before the zone";
+  EXPECT_EQ(damping_factor<2>(z, Vec<2>{real(5), real(0)}, dt), real(1)) << "its start: s = 0";
+  EXPECT_FLOAT_EQ(damping_factor<2>(z, Vec<2>{real(6), real(0)}, dt), real(1 - 0.01 * 10 * 0.25));
+  EXPECT_FLOAT_EQ(damping_factor<2>(z, Vec<2>{real(7), real(0)}, dt), real(0.9));
+  EXPECT_EQ(damping_factor<2>(z, Vec<2>{real(6), real(1.5)}, dt), real(1)) << "above the box";
+  EXPECT_EQ(damping_factor<2>(z, Vec<2>{real(7), real(0)}, 1.0), real(0)) << "never reversed";
+  ParticleSet<2> ps;
+  for (Kind k : {Kind::Fluid, Kind::Wall}) ps.push_back(Vec<2>{real(7), real(0)}, Vec<2>{real(1), real(-2)}, 1000, 0, 1, k, 0);
+  apply_damping<2>({z}, ps, dt);
+  EXPECT_FLOAT_EQ(ps.vel[0][0], 0.9f);
+  EXPECT_FLOAT_EQ(ps.vel[0][1], -1.8f);
+  EXPECT_EQ(ps.vel[1][0], real(1)) << "walls are not damped";
+}
+
+TEST(WaveTheory, CaseReaderTakesDampingZones) {
+  const std::string zone = "\n[[damping]]\nmin = [0.3, 0.0]\nmax = [0.5, 0.6]\n";
+  const CaseSpec c = read_case_text(test::kTinyCase + zone, "flume.toml");
+  ASSERT_EQ(c.damping.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.damping[0].strength, 10.0) << "the declared default";
+  EXPECT_DOUBLE_EQ(c.damping[0].max[0], 0.5);
+  EXPECT_THROW(read_case_text(test::kTinyCase + "\n[[damping]]\nmin = [0.5, 0.0]\nmax = [0.3, 0.6]\n", "f.toml"), InputError);
+  EXPECT_THROW(read_case_text(test::kTinyCase + "\n[[damping]]\nmin = [0.3, 0.0]\n", "f.toml"), InputError) << "max is required";
 }

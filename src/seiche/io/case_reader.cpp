@@ -670,6 +670,22 @@ void read_geometry(Reader& r, CaseSpec& c) {
                              "[[materials]]");
 }
 
+void read_damping(Reader& r, CaseSpec& c) {
+  const std::size_t n = r.table_count("damping");
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string p = fmt::format("damping[{}].", i);
+    DampingZone z;
+    apply_declared_defaults(z);
+    copy3(r.reals(p + "min"), z.min);
+    copy3(r.reals(p + "max"), z.max);
+    for (int d = 0; d < c.dim; ++d)
+      if (!(z.max[d] > z.min[d]))
+        r.fail(p + "max", fmt::format("must exceed {}min on every axis (axis {}: {} <= {})", p, "xyz"[d], z.max[d], z.min[d]));
+    r.read(p + "strength", z);
+    c.damping.push_back(z);
+  }
+}
+
 void read_probes(Reader& r, CaseSpec& c, const char* table, std::vector<ProbeSpec>& out) {
   const std::string base = std::string("probes.") + table;
   const std::size_t n = r.table_count(base);
@@ -884,6 +900,7 @@ CaseSpec read_root(const toml::table& root, const std::string& file, std::string
   }
 
   read_geometry(r, c);
+  read_damping(r, c);
 
   r.read("output.directory", c, "results/" + c.name);
   if (c.output_dir.empty()) r.fail("output.directory", "must not be empty");

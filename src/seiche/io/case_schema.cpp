@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "seiche/boundaries/damping_zone.hpp"
 #include "seiche/io/case_spec.hpp"
 
 namespace seiche {
@@ -46,6 +47,7 @@ constexpr auto landing_member() {
   if constexpr (std::is_same_v<Target, CaseSpec>) return &KeySpec::to_case;
   else if constexpr (std::is_same_v<Target, MaterialSpec>) return &KeySpec::to_material;
   else if constexpr (std::is_same_v<Target, GeometryBlock>) return &KeySpec::to_block;
+  else if constexpr (std::is_same_v<Target, DampingZone>) return &KeySpec::to_damping;
   else return &KeySpec::to_probe;
 }
 
@@ -486,6 +488,18 @@ std::vector<KeySpec> make_schema() {
                   "(a half-cosine ramp: no jump in the paddle's velocity or acceleration).")), 1e6),
                   [](GeometryBlock& t) -> auto& { return t.motion.ramp; }));
   s.push_back(lands_at<GeometryBlock>(defaults_to(nonnegative(key("geometry[].motion.start", VT::Real, "", "s", "Time t0 at which the motion starts.")), 0.0), [](GeometryBlock& t) -> auto& { return t.motion.start; }));
+  // [[damping]]
+  s.push_back(key("damping", VT::TableArray, "", "",
+                  "Damping zones (boundaries/damping_zone.hpp): in each box the fluid's velocity is relaxed "
+                  "toward rest over every step, by the factor max(0, 1 - dt strength s^2) with s from 0 at the "
+                  "box's min x to 1 at its max x, so that waves die out there instead of being reflected by "
+                  "the end wall (DualSPHysics' damping zones, Altomare et al. 2017). A zone one or two "
+                  "wavelengths long at the far end of a flume."));
+  s.push_back(required(per_dim(key("damping[].min", VT::RealArray, "", "m", "Lower corner of the zone: where its ramp begins (along x)."))));
+  s.push_back(required(per_dim(key("damping[].max", VT::RealArray, "", "m", "Upper corner of the zone: where its ramp ends."))));
+  s.push_back(lands(defaults_to(at_most(positive(key("damping[].strength", VT::Real, "", "1/s",
+                                                     "Relaxation rate at the zone's end (DualSPHysics' redumax).")), 1e6), 10.0),
+                    &DampingZone::strength));
   // [output]
   s.push_back(lands(key("output.directory", VT::String, "results/<case.name>", "",
                   "Where frames, probes and checkpoints go (relative to the working directory). `seiche run -o` overrides it."), &CaseSpec::output_dir));
@@ -572,6 +586,7 @@ void apply_declared_defaults(CaseSpec& c) { apply_defaults(c); }
 void apply_declared_defaults(MaterialSpec& m) { apply_defaults(m); }
 void apply_declared_defaults(GeometryBlock& g) { apply_defaults(g); }
 void apply_declared_defaults(ProbeSpec& p) { apply_defaults(p); }
+void apply_declared_defaults(DampingZone& z) { apply_defaults(z); }
 
 std::string spec_path_of(const std::string& instance_path) {
   static const std::regex index(R"(\[[0-9]+\])");

@@ -17,6 +17,7 @@ struct CaseSpec;
 struct MaterialSpec;
 struct GeometryBlock;
 struct ProbeSpec;
+struct DampingZone;
 
 // A key's value as read or declared: none, a boolean, an integer, a number or a string (a
 // choice's name for keys with choices).
@@ -48,6 +49,7 @@ struct KeySpec {
   std::function<void(MaterialSpec&, const KeyValue&)> to_material;
   std::function<void(GeometryBlock&, const KeyValue&)> to_block;
   std::function<void(ProbeSpec&, const KeyValue&)> to_probe;
+  std::function<void(DampingZone&, const KeyValue&)> to_damping;
 
   // The docs' default column: default_text, or the constant default written out.
   std::string default_doc() const;
@@ -55,6 +57,7 @@ struct KeySpec {
   const std::function<void(MaterialSpec&, const KeyValue&)>& landing(const MaterialSpec*) const { return to_material; }
   const std::function<void(GeometryBlock&, const KeyValue&)>& landing(const GeometryBlock*) const { return to_block; }
   const std::function<void(ProbeSpec&, const KeyValue&)>& landing(const ProbeSpec*) const { return to_probe; }
+  const std::function<void(DampingZone&, const KeyValue&)>& landing(const DampingZone*) const { return to_damping; }
 };
 
 const std::vector<KeySpec>& case_schema();
@@ -74,6 +77,7 @@ void apply_declared_defaults(CaseSpec& c);
 void apply_declared_defaults(MaterialSpec& m);
 void apply_declared_defaults(GeometryBlock& g);
 void apply_declared_defaults(ProbeSpec& p);
+void apply_declared_defaults(DampingZone& z);
 
 // The Markdown reference of every key, grouped by table.
 std::string case_reference_markdown();

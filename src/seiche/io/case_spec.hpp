@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "seiche/core/error.hpp"
+#include "seiche/boundaries/damping_zone.hpp"
 #include "seiche/geometry/shapes.hpp"
 #include "seiche/integrators/integrator.hpp"
 #include "seiche/io/probes.hpp"
@@ -106,6 +107,8 @@ struct CaseSpec {
   bool periodic[3] = {false, false, false};
   // [[geometry]]
   std::vector<GeometryBlock> geometry;
+  // [[damping]]
+  std::vector<DampingZone> damping;
   // [output]
   std::string output_dir;
   double frame_interval = 0, checkpoint_interval = 0, log_interval = 0;

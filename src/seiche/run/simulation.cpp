@@ -471,6 +471,7 @@ double Simulation<D>::step() {
     ScopedTimer timer(&times_.pairs);
     shift_particles(cells_, ps_, shifting_, dt);
   }
+  apply_damping(spec_.damping, ps_, dt);
   if (solver_csv_) log_solve(dt);
   check_state(dt);
   const auto t1 = Clock::now();
