@@ -25,6 +25,8 @@ add_test(NAME cli.initial_fields COMMAND ${SEICHE_PYTHON} ${CLI_DIR}/initial_fie
 add_test(NAME cli.validate_formulation COMMAND ${SEICHE_PYTHON} ${CLI_DIR}/validate_formulation_test.py ${SEICHE_BIN})
 add_test(NAME cli.validate_level_budget COMMAND ${SEICHE_PYTHON} ${CLI_DIR}/validate_level_budget_test.py ${SEICHE_BIN})
 add_test(NAME cli.hostile_input COMMAND ${SEICHE_PYTHON} ${CLI_DIR}/hostile_input_test.py ${SEICHE_BIN})
+add_test(NAME cli.reflection COMMAND ${SEICHE_PYTHON} ${CLI_DIR}/reflection_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.reflection PROPERTIES LABELS cli)
 add_test(NAME cli.restart_exact COMMAND ${SEICHE_PYTHON} ${CLI_DIR}/restart_exact_test.py ${SEICHE_BIN} ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.bad_input cli.vtu_meshio cli.docs_current cli.interrupt_and_restart cli.unstable_run cli.bench_json
   cli.initial_fields cli.check_formulations cli.validate_formulation cli.validate_level_budget cli.hostile_input cli.restart_exact PROPERTIES
