@@ -1,12 +1,14 @@
 #pragma once
-// The execution policy: how a pass's loops run. Every loop of the schemes and integrators over
-// particles goes through Exec::for_each_index (or reduce_max), and the pair passes' loop over
-// tiles of cells through Exec::for_each_task (neighbors/neighbor_loop.hpp), so that the policy
+// The execution policy: how a pass's loops run. Every loop over particles of the WCSPH and
+// Riemann SPH passes and of the integrators goes through Exec::for_each_index (or reduce_max), and
+// the pair passes' loop over tiles of cells through Exec::for_each_task (neighbors/
+// neighbor_loop.hpp), so that the policy
 // decides where and how the iterations run and the bodies stay as they are: the bodies call the
 // header pair and particle functions (SEICHE_HD, e.g. schemes/wcsph_pair.hpp), which a device
 // policy's kernels would call the same way. HostOpenMp, the one policy today, runs the
 // iterations on OpenMP threads, on one thread below a size (the `if` clause) where a parallel
-// region costs more than it gains.
+// region costs more than it gains. (ISPH, shifting and the cell list's sort still write their
+// OpenMP loops themselves.)
 
 #include <algorithm>
 #include <cstddef>
