@@ -284,3 +284,27 @@ TEST(CaseParse, ParticlesOutsideTheGivenDomain) {
                                                "domain.toml"),
                                 opt));
 }
+
+// A pressure probe more than half a spacing inside a wall is refused (it would read the wall
+// particles' extrapolated state); one on the wall's face, as a flush sensor, is taken.
+TEST(CaseParse, PressureProbeInsideAWall) {
+  const std::string walls = "[[geometry]]\nshape = \"box\"\nkind = \"wall\"\nmin = [0.0, 0.0]\nmax = [0.5, 0.6]\n"
+                            "fill = \"hollow\"\nopen = [\"+y\"]\n\n[[geometry]]";
+  const std::string tank = replace(kValid, "[[geometry]]", walls);
+  auto with_probe = [&](const char* position) {
+    return tank + "\n[[probes.pressure]]\nname = \"S\"\nposition = " + position + "\n";
+  };
+  RunOptions opt;
+  opt.log = nullptr;
+  opt.write_outputs = false;
+  try {
+    Simulation<2> sim(read_case_text(with_probe("[0.55, 0.1]"), "probe.toml"), opt);
+    ADD_FAILURE() << "a probe 0.05 m inside the right wall (dp = 0.05) was taken";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.place().key, "probes.pressure[0].position");
+    EXPECT_NE(std::string(e.what()).find("inside the wall of geometry[0]"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(Simulation<2>(read_case_text(with_probe("[0.5, 0.1]"), "probe.toml"), opt)) << "on the face";
+  EXPECT_NO_THROW(Simulation<2>(read_case_text(with_probe("[0.51, 0.1]"), "probe.toml"), opt)) << "within dp/2 of the face";
+  EXPECT_NO_THROW(Simulation<2>(read_case_text(with_probe("[0.25, 0.1]"), "probe.toml"), opt)) << "in the water";
+}

@@ -205,3 +205,26 @@ TEST(Geometry, JitterKeysAreRefusedWhereTheyDoNotApply) {
   EXPECT_NE(message(jitter_case("jitter = -0.1\n")).find("geometry[1].jitter"), std::string::npos);
   EXPECT_NE(message(jitter_case("", "jitter = 0.1\n")).find("does not apply to a wall"), std::string::npos);
 }
+
+// Where a point lies in the filled geometry: the last block over it, and its depth in that
+// block's material (what a pressure probe inside a wall is refused by).
+TEST(Geometry, LocateInGeometry) {
+  const double dp = 0.1;
+  GeometryBlock tank = box(BlockKind::Wall, {0, 0}, {1, 1});
+  tank.fill = Fill::Hollow;
+  tank.layers = 3;
+  tank.open = {"+y"};
+  const std::vector<GeometryBlock> blocks = {tank, box(BlockKind::Wall, {0.4, 0}, {0.6, 0.2}),
+                                             box(BlockKind::Fluid, {0, 0}, {0.3, 0.5})};
+  PointInGeometry p = locate_in_geometry<2>(blocks, dp, Vec<2, double>{0.5, 0.05});
+  EXPECT_EQ(p.block, 1);
+  EXPECT_NEAR(p.depth, 0.05, 1e-12) << "nearest face: the floor-side face of the post";
+  p = locate_in_geometry<2>(blocks, dp, Vec<2, double>{1.12, 0.5});
+  EXPECT_EQ(p.block, 0);
+  EXPECT_NEAR(p.depth, 0.12, 1e-12) << "in the tank's right wall, 0.12 m from its inner face";
+  p = locate_in_geometry<2>(blocks, dp, Vec<2, double>{1.25, 0.5});
+  EXPECT_NEAR(p.depth, 0.05, 1e-12) << "nearer the wall's outer face";
+  EXPECT_EQ(locate_in_geometry<2>(blocks, dp, Vec<2, double>{0.2, 0.2}).block, 2) << "the water, a later block";
+  EXPECT_EQ(locate_in_geometry<2>(blocks, dp, Vec<2, double>{0.8, 0.9}).block, -1) << "the air in the tank";
+  EXPECT_EQ(locate_in_geometry<2>(blocks, dp, Vec<2, double>{0.5, 1.2}).block, -1) << "above the open top";
+}

@@ -1,5 +1,6 @@
 #include "seiche/geometry/lattice_fill.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -14,6 +15,22 @@ bool block_covers(const GeometryBlock& g, double dp, const Vec<D, double>& x) {
   const double thickness = g.layers * dp;
   if (g.side == Side::Inside) return s < -tol && s >= -thickness - tol;
   return s > tol && s <= thickness + tol && !beyond_open_face<D>(g, x);
+}
+
+template <int D>
+PointInGeometry locate_in_geometry(const std::vector<GeometryBlock>& blocks, double dp, const Vec<D, double>& x) {
+  PointInGeometry out;
+  for (std::size_t k = blocks.size(); k-- > 0;) {
+    const GeometryBlock& g = blocks[k];
+    if (!block_covers<D>(g, dp, x)) continue;
+    const double s = signed_distance<D>(g, x), thickness = g.layers * dp;
+    out.block = static_cast<int>(k);
+    if (g.fill == Fill::Solid) out.depth = -s;
+    else if (g.side == Side::Inside) out.depth = std::min(-s, thickness + s);
+    else out.depth = std::min(s, thickness - s);
+    return out;
+  }
+  return out;
 }
 
 template <int D>
@@ -94,5 +111,7 @@ template bool block_covers<2>(const GeometryBlock&, double, const Vec<2, double>
 template bool block_covers<3>(const GeometryBlock&, double, const Vec<3, double>&);
 template FilledLattice<2> fill_lattice<2>(const std::vector<GeometryBlock>&, double);
 template FilledLattice<3> fill_lattice<3>(const std::vector<GeometryBlock>&, double);
+template PointInGeometry locate_in_geometry<2>(const std::vector<GeometryBlock>&, double, const Vec<2, double>&);
+template PointInGeometry locate_in_geometry<3>(const std::vector<GeometryBlock>&, double, const Vec<3, double>&);
 
 }  // namespace seiche

@@ -20,6 +20,17 @@ struct FilledLattice {
 template <int D>
 bool block_covers(const GeometryBlock& g, double dp, const Vec<D, double>& x);
 
+// Where a point lies in the filled geometry: the last block that covers it (later blocks override
+// earlier ones) and how deep inside that block's material it is, the distance to the nearest
+// surface of the material (a hollow shell's inner and outer faces; an open face is no surface).
+// block = -1 where no block covers the point.
+struct PointInGeometry {
+  int block = -1;
+  double depth = 0;
+};
+template <int D>
+PointInGeometry locate_in_geometry(const std::vector<GeometryBlock>& blocks, double dp, const Vec<D, double>& x);
+
 template <int D>
 FilledLattice<D> fill_lattice(const std::vector<GeometryBlock>& blocks, double dp);
 

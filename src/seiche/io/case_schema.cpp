@@ -512,7 +512,9 @@ std::vector<KeySpec> make_schema() {
   s.push_back(lands(positive(key("probes.interval", VT::Real, "output.frame_interval / 20", "s",
                            "Simulated time between probe samples (all probes and the global series).")), &CaseSpec::probe_interval));
   s.push_back(key("probes.pressure", VT::TableArray, "", "",
-                  "Pressure probes: Shepard-normalised kernel interpolation at a point; a point on a wall surface reads the wall pressure."));
+                  "Pressure probes: Shepard-normalised kernel interpolation at a point; a point on a wall surface reads the wall pressure "
+                  "(a flush sensor); a point more than dp/2 inside a wall is refused (it would read the wall particles' "
+                  "extrapolated state)."));
   s.push_back(lands(required(key("probes.pressure[].name", VT::String, "", "", "Column name in probes/pressure.csv.")), &ProbeSpec::name));
   s.push_back(required(per_dim(key("probes.pressure[].position", VT::RealArray, "", "m", "Where the pressure is read."))));
   s.push_back(one_of(defaults_to(choices(key("probes.pressure[].particles", VT::String, "", "",

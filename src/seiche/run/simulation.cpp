@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "seiche/geometry/build_particles.hpp"
+#include "seiche/geometry/lattice_fill.hpp"
 #include "seiche/geometry/particle_estimate.hpp"
 #include "seiche/io/probes.hpp"
 #include "seiche/io/vtu_writer.hpp"
@@ -163,6 +164,22 @@ Simulation<D>::Simulation(const CaseSpec& spec, const RunOptions& opt)
   };
   check_probes(spec_.pressure_probes, "pressure");
   check_probes(spec_.level_probes, "level");
+  // A pressure probe inside a wall reads the wall particles' extrapolated state, not the water's:
+  // a flush sensor sits on the wall's surface (its particles' centres lie dp/2 inside it).
+  for (std::size_t k = 0; k < spec_.pressure_probes.size(); ++k) {
+    Vec<D, double> x;
+    for (int d = 0; d < D; ++d) x[d] = spec_.pressure_probes[k].position[d];
+    const PointInGeometry at = locate_in_geometry<D>(spec_.geometry, spec_.dp, x);
+    if (at.block < 0 || spec_.geometry[static_cast<std::size_t>(at.block)].kind != BlockKind::Wall ||
+        at.depth <= 0.5 * spec_.dp + 1e-9 * spec_.dp)
+      continue;
+    throw InputError(spec_.place_of(fmt::format("probes.pressure[{}].position", k)),
+                     fmt::format("probe \"{}\" lies {:.4g} m inside the wall of {}: a sensor on a wall reads at its "
+                                 "surface; move the probe onto the wall's face (within dp/2 = {:.4g} m of it) or into the "
+                                 "fluid",
+                                 spec_.pressure_probes[k].name, at.depth,
+                                 spec_.geometry[static_cast<std::size_t>(at.block)].key, 0.5 * spec_.dp));
+  }
   bool periodic[D];
   for (int d = 0; d < D; ++d) periodic[d] = spec_.periodic[d];
   try {
