@@ -24,15 +24,11 @@
 #include <string>
 #include <vector>
 
+#include "../common/sanitizers.hpp"
 #include "physics_util.hpp"
 #include "seiche/run/simulation.hpp"
 
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
-#define SEICHE_SANITIZED 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__) || defined(SEICHE_SANITIZED)
+#if SEICHE_UNDER_SANITIZER
 #define SEICHE_COUNT_ALLOCATIONS 0  // the sanitizers own malloc
 #elif defined(__GLIBC__)
 #define SEICHE_COUNT_ALLOCATIONS 1
@@ -46,7 +42,7 @@ std::atomic<bool> counting{false};
 std::atomic<long> allocations{0};
 std::uintptr_t gomp_begin = 0, gomp_end = 0;  // libgomp's code
 
-inline void count(const void* caller) {
+[[maybe_unused]] inline void count(const void* caller) {  // unused where the sanitizers own malloc
   if (!counting.load(std::memory_order_relaxed)) return;
   const auto c = reinterpret_cast<std::uintptr_t>(caller);
   if (c >= gomp_begin && c < gomp_end) return;

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "../common/sanitizers.hpp"
 #include "physics_util.hpp"
 #include "seiche/io/probes.hpp"
 #include "seiche/run/simulation.hpp"
@@ -19,6 +20,9 @@ using namespace seiche;
 using namespace seiche::test;
 
 TEST(WaveFlume, PistonMakesTheTargetWaveAndTheZoneTakesItOut) {
+  // 14 s of flume, 24 s in the release build, five minutes under the sanitizers: there the wave
+  // maker's and the damping zone's code runs in the WaveTheory unit tests instead.
+  if (SEICHE_UNDER_SANITIZER) GTEST_SKIP() << "a long run; its code is under the sanitizers in WaveTheory.*";
   const CaseSpec c = edited_case(source("cases/wave_flume_2d.toml"), {{"dp = 0.02 ", "dp = 0.04 "}});
   RunOptions opt;
   opt.log = nullptr;
