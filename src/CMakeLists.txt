@@ -9,6 +9,7 @@ add_library(seiche_core
   seiche/schemes/isph_pressure.cpp
   seiche/schemes/shifting.cpp
   seiche/boundaries/free_surface.cpp
+  seiche/boundaries/open_boundary.cpp
   seiche/integrators/integrator.cpp
   seiche/geometry/shapes.cpp
   seiche/geometry/lattice_fill.cpp

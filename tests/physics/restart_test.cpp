@@ -1,6 +1,7 @@
 // A run stopped at a checkpoint and restarted ends in the same state, bit for bit, as one that
 // ran straight through; its probe series continue as if never interrupted. For each integrator,
-// and for a case of two materials (whose particles keep their material through the checkpoint).
+// for a case of two materials (whose particles keep their material through the checkpoint), and
+// for a channel with open boundaries (particles created and removed, the mass balance's sums).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -43,6 +44,8 @@ void restart_matches(const CaseSpec& c, const std::string& tag) {
   ASSERT_EQ(a.size(), b.size());
   std::size_t differing = 0;
   EXPECT_EQ(a.material, b.material);
+  EXPECT_EQ(a.kind, b.kind);
+  EXPECT_EQ(a.id, b.id);
   for (std::size_t i = 0; i < a.size(); ++i)
     for (int d = 0; d < 2; ++d)
       differing += (a.pos[i][d] != b.pos[i][d]) + (a.vel[i][d] != b.vel[i][d]) + (i < a.rho.size() && a.rho[i] != b.rho[i]);
@@ -72,4 +75,12 @@ TEST(Restart, SameStateAsUninterruptedTwoMaterials) {
                                   {"frame_interval = 0.05", "frame_interval = 0.01\ncheckpoint_interval = 0.5"}});
   ASSERT_EQ(c.materials().size(), 2u);
   restart_matches(c, "two_materials");
+}
+
+TEST(Restart, SameStateAsUninterruptedOpenBoundaries) {
+  const CaseSpec c = edited_case(source("validation/cases/poiseuille_open_2d.toml"),
+                                 {{"[probes]\ninterval = 0.01", "[output]\nframe_interval = 0.01\ncheckpoint_interval = 0.5\n\n"
+                                                                "[probes]\ninterval = 0.001"}});
+  ASSERT_EQ(c.open_boundaries.size(), 2u);
+  restart_matches(c, "open_boundaries");
 }

@@ -54,7 +54,7 @@ void wall_guard_pass(const CellList<D>& cells, const ParticleSet<D>& ps, real d_
     Vec<D> f = Vec<D>::zero();
     bool near = false;
     for_each_neighbor<D>(pos[a], R, nr, pos, r02, [&](std::uint32_t k, const Vec<D>& dx, real r2) {
-      if (ps.is_fluid(k)) return;
+      if (!ps.is_wall(k)) return;
       f += lennard_jones_wall_acceleration<D>(dx, r2, d_coef, r0);
       near = true;
     });

@@ -29,7 +29,7 @@ void move_wall_blocks(const std::vector<Motion<D>>& motions, ParticleSet<D>& ps,
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (std::size_t i = 0; i < n; ++i) {
     const auto g = ps.group[i];
-    if (ps.is_fluid(i) || !moving[g]) continue;
+    if (!ps.is_wall(i) || !moving[g]) continue;
     ps.pos[i] += shift[g];
     ps.vel[i] = vel[g];
   }

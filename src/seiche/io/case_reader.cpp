@@ -686,6 +686,73 @@ void read_damping(Reader& r, CaseSpec& c) {
   }
 }
 
+void read_open_boundaries(Reader& r, CaseSpec& c) {
+  const std::size_t n = r.table_count("open_boundary");
+  if (n > 254) r.fail("open_boundary", fmt::format("{} zones; at most 254", n));
+  if (n > 0 && c.scheme == SchemeKind::Isph)
+    r.fail("open_boundary", "open boundaries need sph.scheme = \"wcsph\" or \"riemann\": ISPH's pressure solve would need "
+                            "the buffers as Dirichlet rows, which it does not have");
+  const double support = kernel_support_factor(c.kernel) * c.h;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string p = fmt::format("open_boundary[{}].", i);
+    OpenBoundarySpec o;
+    apply_declared_defaults(o);
+    r.read(p + "type", o);
+    const bool inlet = o.type == OpenType::Inlet;
+    copy3(r.reals(p + "min"), o.min);
+    copy3(r.reals(p + "max"), o.max);
+    for (int d = 0; d < c.dim; ++d)
+      if (!(o.max[d] > o.min[d]))
+        r.fail(p + "max", fmt::format("must exceed {}min on every axis (axis {}: {} <= {})", p, "xyz"[d], o.max[d], o.min[d]));
+    copy3(r.reals(p + "normal"), o.normal);
+    int nonzero = 0;
+    for (int d = 0; d < c.dim; ++d) nonzero += o.normal[d] != 0;
+    if (nonzero != 1 || std::fabs(o.normal[o.axis()]) != 1)
+      r.fail(p + "normal", "must be a unit vector along one axis (e.g. [1, 0] or [0, 0, -1]), pointing from the buffer into the fluid");
+    const int a = o.axis();
+    const double depth = o.depth(), layers = depth / c.dp;
+    if (std::fabs(layers - std::round(layers)) > 1e-6 * std::max(1.0, layers))
+      r.fail(p + "max", fmt::format("the buffer is {:g} m deep along {}, not a whole number of particle spacings (sph.dp = {:g} m): "
+                                    "particles created at its far end would not keep the lattice",
+                                    depth, "xyz"[a], c.dp));
+    if (depth < support * (1 - 1e-9))
+      r.fail(p + "max", fmt::format("the buffer is {:g} m deep along {}, less than the kernel support {:g} m: fluid particles at the "
+                                    "boundary would see a truncated kernel; make it at least {} particle layers",
+                                    depth, "xyz"[a], support, static_cast<int>(std::ceil(support / c.dp - 1e-9))));
+    r.read(p + "velocity_mode", o, std::string(inlet ? "prescribed" : "extrapolated"));
+    r.read(p + "pressure_mode", o, std::string(inlet ? "extrapolated" : "prescribed"));
+    if (auto v = r.fields_opt(p + "velocity")) {
+      if (o.velocity_mode != OpenVelocity::Prescribed)
+        r.fail(p + "velocity", "applies to velocity_mode = \"prescribed\" only (the velocity is extrapolated here)");
+      for (int d = 0; d < c.dim; ++d) {
+        o.velocity[d] = (*v)[static_cast<std::size_t>(d)].number;
+        o.velocity_expr[d] = (*v)[static_cast<std::size_t>(d)].expr;
+      }
+      if (inlet && o.velocity_expr[a].empty() && !(o.velocity[a] * o.normal[a] > 0))
+        r.fail(p + "velocity", fmt::format("an inlet's velocity must point into the fluid (along the normal, {} component {} m/s)",
+                                           "xyz"[a], o.velocity[a]));
+    } else {
+      if (o.velocity_mode == OpenVelocity::Prescribed) r.missing(p + "velocity");
+      r.record(p + "velocity", c.dim == 2 ? "[0, 0]" : "[0, 0, 0]", "default");
+    }
+    if (r.has(p + "pressure") && o.pressure_mode != OpenPressure::Prescribed)
+      r.fail(p + "pressure", "applies to pressure_mode = \"prescribed\" only");
+    r.read(p + "pressure", o);
+    if (r.has(p + "level")) r.read(p + "level", o);
+    else r.record(p + "level", "none", "default");
+    if (o.pressure_mode == OpenPressure::Hydrostatic && !std::isfinite(o.level))
+      r.fail(p + "pressure_mode", "\"hydrostatic\" needs the free surface's height: give level");
+    for (int d = 0; d < c.dim; ++d)
+      if (c.domain_given && (o.min[d] < c.domain_min[d] || o.max[d] > c.domain_max[d]))
+        r.fail(p + (o.min[d] < c.domain_min[d] ? "min" : "max"),
+               fmt::format("the buffer box reaches outside the domain along {} ([{:g}, {:g}] m against domain [{:g}, {:g}] m)",
+                           "xyz"[d], o.min[d], o.max[d], c.domain_min[d], c.domain_max[d]));
+    for (int d = 0; d < c.dim; ++d)
+      if (c.periodic[d] && d == a) r.fail(p + "normal", fmt::format("the axis {} is periodic: an open boundary across it has no outside", "xyz"[d]));
+    c.open_boundaries.push_back(o);
+  }
+}
+
 void read_probes(Reader& r, CaseSpec& c, const char* table, std::vector<ProbeSpec>& out) {
   const std::string base = std::string("probes.") + table;
   const std::size_t n = r.table_count(base);
@@ -901,6 +968,7 @@ CaseSpec read_root(const toml::table& root, const std::string& file, std::string
 
   read_geometry(r, c);
   read_damping(r, c);
+  read_open_boundaries(r, c);
 
   r.read("output.directory", c, "results/" + c.name);
   if (c.output_dir.empty()) r.fail("output.directory", "must not be empty");

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "seiche/boundaries/damping_zone.hpp"
+#include "seiche/boundaries/open_boundary.hpp"
 #include "seiche/io/case_spec.hpp"
 
 namespace seiche {
@@ -48,6 +49,7 @@ constexpr auto landing_member() {
   else if constexpr (std::is_same_v<Target, MaterialSpec>) return &KeySpec::to_material;
   else if constexpr (std::is_same_v<Target, GeometryBlock>) return &KeySpec::to_block;
   else if constexpr (std::is_same_v<Target, DampingZone>) return &KeySpec::to_damping;
+  else if constexpr (std::is_same_v<Target, OpenBoundarySpec>) return &KeySpec::to_open;
   else return &KeySpec::to_probe;
 }
 
@@ -500,6 +502,40 @@ std::vector<KeySpec> make_schema() {
   s.push_back(lands(defaults_to(at_most(positive(key("damping[].strength", VT::Real, "", "1/s",
                                                      "Relaxation rate at the zone's end (DualSPHysics' redumax).")), 1e6), 10.0),
                     &DampingZone::strength));
+  // [[open_boundary]]
+  s.push_back(key("open_boundary", VT::TableArray, "", "",
+                  "Open boundaries (boundaries/open_boundary.hpp; docs/boundaries.md, \"Open boundaries\"): an inlet or "
+                  "outlet zone of buffer particles beside the fluid, in the manner of Tafuni et al. (2018). The zone's box "
+                  "lies outside the geometry's fluid, at least one kernel support and a whole number of particle "
+                  "spacings deep along its normal; its face on the fluid's side is the boundary. Buffer particles are "
+                  "fluid to their neighbours; their velocity and pressure are prescribed or extrapolated from the fluid "
+                  "at their mirror point. Particles are created at an inlet and removed at an outlet; probes/global.csv "
+                  "gains the mass balance. WCSPH and Riemann SPH."));
+  s.push_back(required(one_of(choices(key("open_boundary[].type", VT::String, "", "",
+                  "Inlet (fluid enters: the velocity is prescribed) or outlet (fluid leaves: the pressure is prescribed)."),
+                  {"inlet", "outlet"}), {OpenType::Inlet, OpenType::Outlet}, &OpenBoundarySpec::type)));
+  s.push_back(required(per_dim(key("open_boundary[].min", VT::RealArray, "", "m", "Lower corner of the buffer box."))));
+  s.push_back(required(per_dim(key("open_boundary[].max", VT::RealArray, "", "m", "Upper corner of the buffer box."))));
+  s.push_back(required(per_dim(key("open_boundary[].normal", VT::RealArray, "", "-",
+                  "Unit vector along one axis from the buffer into the fluid, e.g. [1, 0] for an inlet at the left end "
+                  "and [-1, 0] for an outlet at the right end."))));
+  s.push_back(per_dim(key("open_boundary[].velocity", VT::ExpressionArray, "zero", "m/s",
+                  "Prescribed velocity (velocity_mode = \"prescribed\"): each component a number or an expression of "
+                  "x, y, z, e.g. [\"4*0.01*y*(1-y)\", 0] for a parabolic profile.")));
+  s.push_back(one_of(choices(key("open_boundary[].velocity_mode", VT::String, "inlet: prescribed; outlet: extrapolated", "",
+                  "How the buffer's velocity is set: from `velocity`, or extrapolated from the fluid (first order, from "
+                  "the mirror point)."), {"prescribed", "extrapolated"}),
+                  {OpenVelocity::Prescribed, OpenVelocity::Extrapolated}, &OpenBoundarySpec::velocity_mode));
+  s.push_back(lands(defaults_to(range(key("open_boundary[].pressure", VT::Real, "", "Pa",
+                  "Prescribed pressure (pressure_mode = \"prescribed\"), above fluid.background_pressure."), -1e9, 1e9), 0.0),
+                  &OpenBoundarySpec::pressure));
+  s.push_back(one_of(choices(key("open_boundary[].pressure_mode", VT::String, "inlet: extrapolated; outlet: prescribed", "",
+                  "How the buffer's pressure is set: `pressure`, extrapolated from the fluid, or hydrostatic below "
+                  "`level` (rho0 |g| (level - z))."), {"prescribed", "extrapolated", "hydrostatic"}),
+                  {OpenPressure::Prescribed, OpenPressure::Extrapolated, OpenPressure::Hydrostatic}, &OpenBoundarySpec::pressure_mode));
+  s.push_back(lands(key("open_boundary[].level", VT::Real, "none", "m",
+                  "Free-surface height at the boundary (along gravity's axis): the buffer holds particles only below "
+                  "it; the hydrostatic pressure is measured from it."), &OpenBoundarySpec::level));
   // [output]
   s.push_back(lands(key("output.directory", VT::String, "results/<case.name>", "",
                   "Where frames, probes and checkpoints go (relative to the working directory). `seiche run -o` overrides it."), &CaseSpec::output_dir));
@@ -589,6 +625,7 @@ void apply_declared_defaults(MaterialSpec& m) { apply_defaults(m); }
 void apply_declared_defaults(GeometryBlock& g) { apply_defaults(g); }
 void apply_declared_defaults(ProbeSpec& p) { apply_defaults(p); }
 void apply_declared_defaults(DampingZone& z) { apply_defaults(z); }
+void apply_declared_defaults(OpenBoundarySpec& o) { apply_defaults(o); }
 
 std::string spec_path_of(const std::string& instance_path) {
   static const std::regex index(R"(\[[0-9]+\])");

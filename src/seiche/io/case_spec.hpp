@@ -7,6 +7,7 @@
 
 #include "seiche/core/error.hpp"
 #include "seiche/boundaries/damping_zone.hpp"
+#include "seiche/boundaries/open_boundary.hpp"
 #include "seiche/geometry/shapes.hpp"
 #include "seiche/integrators/integrator.hpp"
 #include "seiche/io/probes.hpp"
@@ -109,6 +110,8 @@ struct CaseSpec {
   std::vector<GeometryBlock> geometry;
   // [[damping]]
   std::vector<DampingZone> damping;
+  // [[open_boundary]]
+  std::vector<OpenBoundarySpec> open_boundaries;
   // [output]
   std::string output_dir;
   double frame_interval = 0, checkpoint_interval = 0, log_interval = 0;

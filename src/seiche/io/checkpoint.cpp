@@ -19,7 +19,7 @@ namespace seiche {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'E', 'I', 'C', 'H', 'E', 'C', 'P'};
-constexpr std::uint32_t kVersion = 3;  // 2: XXH3-64 trailer, settings, series digests; 3: the material field
+constexpr std::uint32_t kVersion = 4;  // 2: XXH3-64 trailer, settings, series digests; 3: the material field; 4: open boundaries' identities and mass balance
 constexpr std::size_t kTrailer = sizeof(std::uint64_t);
 
 class Out {
@@ -95,6 +95,10 @@ void put_state(Out& o, const RunState& rs) {
   o.put(rs.integrator.limits.max_accel);
   o.put(rs.integrator.limits.max_visc_speed);
   o.put(rs.removed);
+  o.put(rs.next_id);
+  o.put(rs.initial_mass);
+  o.put(rs.inflow_mass);
+  o.put(rs.outflow_mass);
   o.put(rs.frame_index);
   o.put(rs.next_frame);
   o.put(rs.next_probe);
@@ -119,6 +123,10 @@ void get_state(In& in, RunState& rs) {
   rs.integrator.limits.max_accel = in.get<real>();
   rs.integrator.limits.max_visc_speed = in.get<real>();
   rs.removed = in.get<std::uint64_t>();
+  rs.next_id = in.get<std::uint64_t>();
+  rs.initial_mass = in.get<double>();
+  rs.inflow_mass = in.get<double>();
+  rs.outflow_mass = in.get<double>();
   rs.frame_index = in.get<std::uint64_t>();
   rs.next_frame = in.get<double>();
   rs.next_probe = in.get<double>();
@@ -157,8 +165,9 @@ void check_state(In& in, const RunState& rs) {
 template <int D>
 void check_particles(In& in, ParticleSet<D>& ps) {
   for (std::size_t i = 0; i < ps.size(); ++i) {
-    if (ps.kind[i] != std::uint8_t(Kind::Fluid) && ps.kind[i] != std::uint8_t(Kind::Wall))
-      in.damaged(fmt::format("particle {} has kind {}, which is neither fluid (0) nor wall (1)", i, int(ps.kind[i])));
+    if (ps.kind[i] != std::uint8_t(Kind::Fluid) && ps.kind[i] != std::uint8_t(Kind::Wall) &&
+        ps.kind[i] != std::uint8_t(Kind::Buffer))
+      in.damaged(fmt::format("particle {} has kind {}, which is neither fluid (0), wall (1) nor buffer (3)", i, int(ps.kind[i])));
     if (!all_finite(ps.pos[i]) || !all_finite(ps.vel[i]))
       in.damaged(fmt::format("particle {} has a position or velocity that is not a finite number", i));
     if (!std::isfinite(ps.rho[i]) || !(ps.rho[i] > 0) || !std::isfinite(ps.mass[i]) || !(ps.mass[i] >= 0))

@@ -14,7 +14,9 @@
 
 namespace seiche {
 
-// Body and Buffer are reserved names (floating bodies, open-boundary buffers): nothing makes them yet.
+// Body is a reserved name (floating bodies): nothing makes it yet. Buffer: a particle of an open
+// boundary's buffer zone (boundaries/open_boundary.hpp), whose state the boundary imposes; the
+// pair terms see it as fluid, the integrator leaves it alone.
 enum class Kind : std::uint8_t { Fluid = 0, Wall = 1, Body = 2, Buffer = 3 };
 
 template <int D>
@@ -43,10 +45,16 @@ struct ParticleSet {
   std::vector<real> rho_res, rho_old_res;
   std::vector<V> pos_res;  // the same for the position
   std::vector<std::uint8_t> free_surface;  // ISPH and shifting: 1 at the free surface (boundaries/free_surface.hpp)
+  std::vector<std::uint8_t> zone;  // open boundaries: 1 + the zone of a buffer particle, 0 for any other
 
   std::size_t size() const { return pos.size(); }
 
   bool is_fluid(std::size_t i) const { return kind[i] == static_cast<std::uint8_t>(Kind::Fluid); }
+  bool is_wall(std::size_t i) const { return kind[i] == static_cast<std::uint8_t>(Kind::Wall); }
+  // Fluid, or a buffer particle of an open boundary: what a neighbour's pair terms treat as fluid.
+  bool acts_as_fluid(std::size_t i) const {
+    return kind[i] == static_cast<std::uint8_t>(Kind::Fluid) || kind[i] == static_cast<std::uint8_t>(Kind::Buffer);
+  }
 
   template <class F>
   void for_each_field(F&& f) {
@@ -70,9 +78,10 @@ struct ParticleSet {
     f("rho_old_res", rho_old_res);
     f("pos_res", pos_res);
     f("free_surface", free_surface);
+    f("zone", zone);
   }
 
-  // Appends one particle; the rates and optional fields are sized by resize_optional().
+  // Appends one particle; optional fields are sized by enable() afterwards.
   void push_back(const V& x, const V& u, real density, real pressure, real m, Kind k,
                  std::uint16_t grp, std::uint8_t mat = 0) {
     pos.push_back(x);
@@ -86,6 +95,17 @@ struct ParticleSet {
     id.push_back(static_cast<std::uint32_t>(id.size()));
     acc.push_back(V::zero());
     drho.push_back(real(0));
+  }
+
+  // Appends a copy of particle i (every allocated field) with the identity `new_id`; returns its index.
+  std::size_t append_copy(std::size_t i, std::uint32_t new_id) {
+    for_each_field([&](std::string_view, auto& v) {
+      if (v.empty()) return;
+      const auto value = v[i];  // a copy: push_back may reallocate
+      v.push_back(value);
+    });
+    id.back() = new_id;
+    return size() - 1;
   }
 
   // Gives the optional field `v` the particle count (zero-filled), or frees it.

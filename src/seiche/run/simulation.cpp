@@ -131,6 +131,7 @@ Simulation<D>::Simulation(const CaseSpec& spec, const RunOptions& opt)
   end_time_ = opt_.end_time > 0 ? opt_.end_time : spec_.end_time;
   dir_ = opt_.output_dir.empty() ? spec_.output_dir : opt_.output_dir;
 
+  setup_open_boundaries();
   domain_bounds<D>(spec_, ps_, lo_, hi_);
   // A block that reaches past a given domain would lose its particles there at the first step
   // (walls thinner than the kernel support, without a word): an input error instead.
@@ -247,6 +248,7 @@ Simulation<D>::Simulation(const CaseSpec& spec, const RunOptions& opt)
     rs_.next_checkpoint = spec_.checkpoint_interval;
     std::visit([&](const auto& s) { s.move_walls(ps_, 0.0, 0.0); }, scheme_);  // wall velocities at t = 0
     remove_escaped();
+    rs_.initial_mass = fluid_mass();
   }
   sort_particles();
   if (!opt_.restart) {
@@ -305,6 +307,8 @@ void Simulation<D>::open_outputs() {
   for (int d = 0; d < D; ++d) gnames.push_back(std::string("momentum_") + "xyz"[d]);
   gnames.push_back("fluid_particles");
   gnames.push_back("removed");
+  if (!open_.empty())  // the balance: mass - initial mass - (inflow - outflow), kg (kg/m in 2-D)
+    for (const char* c : {"inflow_mass", "outflow_mass", "mass_imbalance", "buffer_particles"}) gnames.push_back(c);
 
   pressure_csv_ = std::make_unique<CsvSeries>();
   level_csv_ = std::make_unique<CsvSeries>();
@@ -383,6 +387,61 @@ void Simulation<D>::remove_escaped() {
   }
   ps_.compact(keep);
   rs_.removed += removed;
+}
+
+template <int D>
+void Simulation<D>::setup_open_boundaries() {
+  rs_.next_id = ps_.size();  // the builder numbers particles 0, 1, ...
+  if (spec_.open_boundaries.empty()) return;
+  Wcsph<D>* w = std::get_if<Wcsph<D>>(&scheme_);
+  if (!w) throw InputError(spec_.place_of("open_boundary"), "open boundaries need sph.scheme = \"wcsph\" or \"riemann\"");
+  const WcsphSettings<D>& s = w->settings();
+  // Nothing of the geometry may lie in a buffer: its particles would sit on the buffer's.
+  for (std::size_t z = 0; z < spec_.open_boundaries.size(); ++z) {
+    const OpenBoundarySpec& o = spec_.open_boundaries[z];
+    const double tol = 1e-9 * spec_.dp;
+    for (std::size_t i = 0; i < ps_.size(); ++i) {
+      bool inside = true;
+      for (int d = 0; d < D; ++d) inside = inside && ps_.pos[i][d] > o.min[d] + tol && ps_.pos[i][d] < o.max[d] - tol;
+      if (inside)
+        throw InputError(spec_.place_of(fmt::format("open_boundary[{}].min", z)),
+                         fmt::format("{} reaches into open_boundary[{}]'s buffer box (a {} particle at {}): the buffer is "
+                                     "filled with its own particles; end the block at the boundary plane",
+                                     spec_.geometry[ps_.group[i]].key, z, kind_name(ps_.kind[i]), vec_text<D>(ps_.pos[i])));
+    }
+  }
+  // Buffer particles belong to the first fluid block (their group); the zone field says which buffer.
+  std::uint16_t group = 0;
+  for (std::size_t b = 0; b < spec_.geometry.size(); ++b)
+    if (spec_.geometry[b].kind == BlockKind::Fluid) {
+      group = static_cast<std::uint16_t>(b);
+      break;
+    }
+  open_ = OpenBoundaries<D>(spec_.open_boundaries, spec_.dp, s.kernel, s.h, s.materials[0], s.gravity);
+  std::uint32_t next = static_cast<std::uint32_t>(rs_.next_id);
+  open_.fill(ps_, group, next);
+  rs_.next_id = next;
+  w->set_open_boundaries(&open_);
+}
+
+template <int D>
+void Simulation<D>::pass_open_boundaries(double dt) {
+  if (open_.empty()) return;
+  const auto t0 = Clock::now();
+  std::uint32_t next = static_cast<std::uint32_t>(rs_.next_id);
+  const OpenFlux f = open_.advance(ps_, dt, next);
+  rs_.next_id = next;
+  rs_.inflow_mass += f.inflow;
+  rs_.outflow_mass += f.outflow;
+  times_.boundary += seconds_since(t0);
+}
+
+template <int D>
+double Simulation<D>::fluid_mass() const {
+  double mass = 0;  // in a fixed order (independent of the thread count)
+  for (std::size_t i = 0; i < ps_.size(); ++i)
+    if (ps_.is_fluid(i)) mass += ps_.mass[i];
+  return mass;
 }
 
 template <int D>
@@ -489,6 +548,7 @@ double Simulation<D>::step() {
     shift_particles(cells_, ps_, shifting_, dt);
   }
   apply_damping(spec_.damping, ps_, dt);
+  pass_open_boundaries(dt);
   if (solver_csv_) log_solve(dt);
   check_state(dt);
   const auto t1 = Clock::now();
@@ -572,6 +632,14 @@ void Simulation<D>::sample_probes() {
   for (int d = 0; d < D; ++d) gv.push_back(mom[d]);
   gv.push_back(double(nf));
   gv.push_back(double(rs_.removed));
+  if (!open_.empty()) {
+    std::size_t nb = 0;
+    for (std::size_t i = 0; i < ps_.size(); ++i) nb += ps_.kind[i] == static_cast<std::uint8_t>(Kind::Buffer);
+    gv.push_back(rs_.inflow_mass);
+    gv.push_back(rs_.outflow_mass);
+    gv.push_back(mass - rs_.initial_mass - (rs_.inflow_mass - rs_.outflow_mass));
+    gv.push_back(double(nb));
+  }
   pressure_csv_->row(rs_.time, pv);
   level_csv_->row(rs_.time, lv);
   global_csv_->row(rs_.time, gv);

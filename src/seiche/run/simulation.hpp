@@ -83,6 +83,9 @@ class Simulation {
  private:
   void sort_particles();
   void remove_escaped();
+  void setup_open_boundaries();  // the zones' buffers at the start, and the checks of their place
+  void pass_open_boundaries(double dt);  // after a step: what crossed them
+  double fluid_mass() const;
   void check_state(double dt) const;
   void check_time_step() const;  // InputError when the initial step cannot run
   enum class Final { No, End, Stopped };  // an ordinary step, the run's end, a stop on request
@@ -101,6 +104,7 @@ class Simulation {
   CellList<D> cells_;
   Scheme<D> scheme_;
   ShiftingSettings shifting_;
+  OpenBoundaries<D> open_;
   RunState rs_;
   Vec<D, double> lo_{}, hi_{};
   double end_time_ = 0;

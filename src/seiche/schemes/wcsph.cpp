@@ -80,7 +80,7 @@ void fill_stage(PairStage<D>& st, const ParticleSet<D>& ps, bool pressure, bool 
   if (multi) st.material.resize(n);
   else std::vector<std::int32_t>().swap(st.material);
   Exec::for_each_index(n, parallel_min_particles, [&](std::size_t i) {
-    const bool fl = ps.kind[i] == kFluid;
+    const bool fl = ps.acts_as_fluid(i);  // buffer particles of open boundaries are fluid to their neighbours
     for (int d = 0; d < D; ++d) {
       st.x[d][i] = ps.pos[i][d];
       st.u[d][i] = ps.vel[i][d];
@@ -291,7 +291,7 @@ void repulsive_wall_pass(const CellList<D>& cells, ParticleSet<D>& ps, real supp
     if (ps.kind[a] != kFluid) return;
     Vec<D> f = Vec<D>::zero();
     for_each_neighbor<D>(pos[a], R, nr, pos, support2, [&](std::uint32_t k, const Vec<D>& dx, real r2) {
-      if (ps.kind[k] != kFluid && r2 > real(0))
+      if (ps.kind[k] == kWall && r2 > real(0))
         f += repulsive_wall_acceleration<D>(dx, r2, k_over_beta, q_per_r, ps.mass[a], ps.mass[k]);
     });
     ps.acc[a] += f;
@@ -596,6 +596,10 @@ TimeStepLimits Wcsph<D>::evaluate(const CellList<D>& cells, ParticleSet<D>& ps, 
       Exec::for_each_index(n, parallel_min_particles, [&](std::size_t i) {
         if (ps.is_fluid(i) || !adami) ps.p[i] = mats[ps.material[i]].eos().pressure(ps.rho[i]);  // its material's
       });
+    }
+    if (open_) {
+      ScopedTimer timer(slot(&StageTimes::boundary));
+      open_->impose(cells, ps);
     }
     buffers_.resize(std::max(buffers_.size(), static_cast<std::size_t>(Exec::max_threads())));
     {

@@ -20,6 +20,7 @@
 #include "seiche/physics/riemann.hpp"
 #include "seiche/physics/time_step.hpp"
 #include "seiche/neighbors/neighbor_buffer.hpp"
+#include "seiche/boundaries/open_boundary.hpp"
 #include "seiche/schemes/halo.hpp"
 #include "seiche/schemes/pair_stage.hpp"
 
@@ -94,7 +95,7 @@ class Wcsph {
   // Whether particle i carries an evolving density (fluid; walls of the dynamic condition).
   bool integrates_density(const ParticleSet<D>& ps, std::size_t i) const {
     return s_.density == DensityKind::Continuity &&
-           (ps.is_fluid(i) || s_.walls == WallKind::Dynamic);
+           (ps.is_fluid(i) || (s_.walls == WallKind::Dynamic && ps.is_wall(i)));
   }
   // Density after an update: dynamic boundary particles stay at or above rho0 (Crespo et al. 2007,
   // as in DualSPHysics), so walls never pull the fluid.
@@ -117,6 +118,9 @@ class Wcsph {
   // Called at each point of an evaluation where a distributed run brings its halo up to date
   // (schemes/halo.hpp); none on one process.
   void set_halo_hook(HaloHook<D> h) { halo_ = std::move(h); }
+  // Open boundaries whose buffer particles' state is imposed at the start of each evaluation
+  // (boundaries/open_boundary.hpp); none when null. Not owned.
+  void set_open_boundaries(const OpenBoundaries<D>* ob) { open_ = ob; }
 
   // Pairs seen by the rates pass since construction: candidates tested (from the cells),
   // neighbours within the support (each particle's, itself included) and pair evaluations (a pair
@@ -136,6 +140,7 @@ class Wcsph {
   }
   StageTimes* times_ = nullptr;
   HaloHook<D> halo_;
+  const OpenBoundaries<D>* open_ = nullptr;
   mutable PairStage<D> stage_;  // reused between evaluations: no allocation per step
   mutable std::vector<NeighborBuffer<D>> buffers_;  // one per thread
   mutable std::vector<Vec<D>> group_accel_;         // acceleration of each block's walls
