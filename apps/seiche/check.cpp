@@ -39,8 +39,11 @@ int check_dim(const CaseSpec& spec, const CheckOptions& copt, std::FILE* out) {
   }
   Simulation<D> sim(spec, opt);
   auto& ps = sim.particles();
-  std::size_t fluid = 0;
-  for (std::size_t i = 0; i < ps.size(); ++i) fluid += ps.is_fluid(i);
+  std::size_t fluid = 0, buffer = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    fluid += ps.is_fluid(i);
+    buffer += ps.kind[i] == static_cast<std::uint8_t>(Kind::Buffer);
+  }
   const double dt = sim.initial_time_step();
   const std::size_t n = ps.size();
   // The particle fields, the staged arrays of the pair passes, the cell index and permutation of
@@ -74,11 +77,11 @@ int check_dim(const CaseSpec& spec, const CheckOptions& copt, std::FILE* out) {
     rate = elapsed > 0 ? double(particle_steps) / elapsed : 0;
   }
   const double wall = rate > 0 ? double(n) * steps / rate : 0;
-  const double wall_share = double(n - fluid) / double(n);
+  const double wall_share = double(n - fluid - buffer) / double(n);
 
   fmt::print(out, "case        {} ({}), {}-D, {} precision\n", spec.name, spec.file, D, precision_name);
-  fmt::print(out, "particles   {} ({} fluid, {} wall: {:.0f} % of the particles)\n", n, fluid,
-             n - fluid, 100 * wall_share);
+  fmt::print(out, "particles   {} ({} fluid, {} wall: {:.0f} % of the particles{})\n", n, fluid, n - fluid - buffer,
+             100 * wall_share, buffer ? fmt::format("; {} in the buffers of {} open boundaries", buffer, spec.open_boundaries.size()) : "");
   fmt::print(out, "h, c0       h = {:.6g} m (dp = {:.6g} m, h/dp = {:.4g}, kernel {}), c0 = {:.6g} m/s{}\n", spec.h, spec.dp,
              spec.h_over_dp, kernel_name(spec.kernel), spec.largest_sound_speed(),
              spec.extra_materials.empty() ? "" : ", the largest of the materials' (the time step's)");

@@ -51,13 +51,23 @@ min = [0.3, 0.0]
 max = [0.5, 0.6]
 )";
 
+// An inlet (WCSPH and Riemann SPH only): its keys at their defaults.
+const std::string kInlet = R"(
+[[open_boundary]]
+type = "inlet"
+min = [0.5, 0.0]
+max = [0.75, 0.5]
+normal = [-1.0, 0.0]
+velocity = [-0.1, 0.0]
+)";
+
 // Cases that between them leave every key with a constant default at its default somewhere:
 // each formulation, with the options that open the conditional keys.
 std::vector<std::string> cases() {
   std::string no_density = kBase;  // fluid.density at its default too
   no_density.erase(no_density.find("density = 1000.0\n"), std::string("density = 1000.0\n").size());
   return {no_density + kBlocks,
-          kBase + "scheme = \"riemann\"\n" + kBlocks,
+          kBase + "scheme = \"riemann\"\n" + kBlocks + kInlet,
           kBase + "scheme = \"isph\"\n[isph]\nsolver = \"gmres\"\n" + kBlocks,
           kBase + "scheme = \"isph\"\n[walls]\nguard = \"lennard_jones\"\n" + kBlocks,
           kBase + "[shifting]\nmodel = \"lind\"\n[walls]\nmodel = \"repulsive\"\n" + kBlocks,
@@ -80,7 +90,7 @@ TEST(CaseKeys, EveryScalarKeySaysWhereItLands) {
   for (const KeySpec& k : case_schema()) {
     if (!is_scalar(k.type) || kResolvedByTheReader.count(k.path)) continue;
     const int landings = (k.to_case ? 1 : 0) + (k.to_material ? 1 : 0) + (k.to_block ? 1 : 0) + (k.to_probe ? 1 : 0) +
-                         (k.to_damping ? 1 : 0);
+                         (k.to_damping ? 1 : 0) + (k.to_open ? 1 : 0);
     EXPECT_EQ(landings, 1) << k.path;
   }
   for (const std::string& path : kResolvedByTheReader) EXPECT_NE(find_key_spec(path), nullptr) << path;
