@@ -23,6 +23,7 @@ find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(muparser REQUIRED)  # expressions of x, y, z for the initial fields of fluid blocks
 find_package(Eigen3 REQUIRED NO_MODULE)  # sparse solvers of the ISPH pressure Poisson equation
+find_package(CGAL REQUIRED)  # triangle meshes as geometry (STL, OBJ): reading, repair, AABB distances, inside tests
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)  # checksums of checkpoints and restarted series
 

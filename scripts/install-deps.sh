@@ -7,6 +7,7 @@ packages=(
   libcli11-dev                     # the command line
   libfmt-dev                       # formatting of messages and files
   libeigen3-dev                    # sparse linear algebra (ISPH pressure Poisson equation)
+  libcgal-dev                      # triangle meshes as geometry: STL/OBJ reading, AABB distances, inside tests
   libmuparser-dev                  # expressions of x, y, z in case files (initial fields)
   libxxhash-dev pkg-config         # checksums (XXH3) of checkpoints and of the series a restart continues
   libgtest-dev libbenchmark-dev    # tests and micro-benchmarks

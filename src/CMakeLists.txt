@@ -12,6 +12,7 @@ add_library(seiche_core
   seiche/boundaries/open_boundary.cpp
   seiche/integrators/integrator.cpp
   seiche/geometry/shapes.cpp
+  seiche/geometry/mesh.cpp
   seiche/geometry/lattice_fill.cpp
   seiche/geometry/build_particles.cpp
   seiche/geometry/particle_estimate.cpp
@@ -35,7 +36,7 @@ set_source_files_properties(seiche/core/isa.cpp PROPERTIES
   COMPILE_DEFINITIONS "SEICHE_BUILD_MARCH=\"${SEICHE_ARCH}\";SEICHE_BUILD_AVX512=${SEICHE_HAS_AVX512};SEICHE_BUILD_AVX2=${SEICHE_HAS_AVX2};SEICHE_BUILD_AVX=${SEICHE_HAS_AVX};SEICHE_BUILD_SSE42=${SEICHE_HAS_SSE42}")
 target_link_libraries(seiche_core
   PUBLIC seiche_options OpenMP::OpenMP_CXX fmt::fmt PkgConfig::XXHASH
-  PRIVATE Eigen3::Eigen
+  PRIVATE Eigen3::Eigen CGAL::CGAL
   PRIVATE seiche_warnings tomlplusplus::tomlplusplus muparser::muparser)
 
 # Validation (`seiche validate`): error norms, observed order and GCI, analytical solutions, kernel

@@ -26,6 +26,7 @@ seiche_test(unit_tests unit
   unit/case_keys_test.cpp
   unit/wave_theory_test.cpp
   unit/open_boundary_test.cpp
+  unit/mesh_test.cpp
   unit/checkpoint_test.cpp
   unit/particle_estimate_test.cpp
   unit/integrator_rates_test.cpp

@@ -103,6 +103,20 @@ int check_dim(const CaseSpec& spec, const CheckOptions& copt, std::FILE* out) {
              wcsph ? "" : ", and the pressure system of ISPH (a sparse row per fluid particle, 12 bytes per neighbour) "
                           "with its preconditioner");
   fmt::print(out, "output      {}\n", spec.output_dir);
+  // Meshes: the surface's volume beside what the block's particles fill.
+  for (std::size_t b = 0; b < spec.geometry.size(); ++b) {
+    const GeometryBlock& g = spec.geometry[b];
+    if (g.shape != ShapeKind::Mesh) continue;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) count += ps.group[i] == b;
+    const double filled = double(count) * std::pow(spec.dp, D);
+    fmt::print(out, "mesh        {} ({}): {} triangles, volume {:.6g} m^3{}; its {} particles {}\n", g.key, g.mesh_file,
+               g.mesh->triangles(), g.mesh->volume(), g.mesh->repaired() ? " (repaired: its normals reversed or oriented)" : "",
+               count,
+               g.fill == Fill::Solid ? fmt::format("fill {:.6g} m^3 (count x dp^3, {:+.2f} % of the mesh's)", filled,
+                                                   100 * (filled / g.mesh->volume() - 1))
+                                     : fmt::format("make a shell of {} layers", g.layers));
+  }
   // Boxes whose sides are not whole numbers of dp hold fewer layers than their size suggests.
   for (const auto& g : spec.geometry) {
     if (g.shape != ShapeKind::Box || g.fill != Fill::Solid) continue;

@@ -66,13 +66,19 @@ velocity = [-0.1, 0.0]
 std::vector<std::string> cases() {
   std::string no_density = kBase;  // fluid.density at its default too
   no_density.erase(no_density.find("density = 1000.0\n"), std::string("density = 1000.0\n").size());
+  std::string mesh3d = kBase;
+  mesh3d.replace(mesh3d.find("dimension = 2"), 13, "dimension = 3");
+  mesh3d += std::string("[[geometry]]\nshape = \"mesh\"\nkind = \"fluid\"\nfile = \"") + SEICHE_SOURCE_DIR +
+            "/cases/meshes/breakwater.stl\"\n";
   return {no_density + kBlocks,
           kBase + "scheme = \"riemann\"\n" + kBlocks + kInlet,
           kBase + "scheme = \"isph\"\n[isph]\nsolver = \"gmres\"\n" + kBlocks,
           kBase + "scheme = \"isph\"\n[walls]\nguard = \"lennard_jones\"\n" + kBlocks,
           kBase + "[shifting]\nmodel = \"lind\"\n[walls]\nmodel = \"repulsive\"\n" + kBlocks,
           kBase + "[[materials]]\nname = \"oil\"\nmax_speed = 2.0\n" + kBlocks +
-              "[[geometry]]\nshape = \"box\"\nkind = \"fluid\"\nmaterial = \"oil\"\nmin = [0.6, 0.0]\nmax = [0.9, 0.3]\n"};
+              "[[geometry]]\nshape = \"box\"\nkind = \"fluid\"\nmaterial = \"oil\"\nmin = [0.6, 0.0]\nmax = [0.9, 0.3]\n",
+          // 3-D, with a mesh block (its transform keys at their defaults).
+          mesh3d};
 }
 
 bool is_scalar(ValueType t) {

@@ -32,6 +32,8 @@ double grown_volume(const GeometryBlock& g, int dim, double t) {
       const double r = std::max(0.0, g.radius + t), len = std::max(0.0, std::sqrt(len2) + 2 * t);
       return pi * r * r * len;
     }
+    case ShapeKind::Mesh:  // the volume grown by its area times t, to first order
+      return std::max(0.0, g.mesh->volume() + g.mesh->area() * t);
   }
   return 0;
 }

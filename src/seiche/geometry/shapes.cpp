@@ -48,6 +48,13 @@ double signed_distance(const GeometryBlock& g, const Vec<D, double>& x) {
       const double qa = std::fabs(s - 0.5 * len) - 0.5 * len;
       return std::max(qr, qa);  // keeps the rims of cylindrical wall shells square
     }
+    case ShapeKind::Mesh: {
+      if constexpr (D == 3) {
+        const double p[3] = {x[0], x[1], x[2]};
+        return g.mesh->signed_distance(p);
+      }
+      break;  // the reader takes meshes in 3-D only
+    }
   }
   return 1e300;
 }
@@ -94,6 +101,13 @@ void shape_bounds(const GeometryBlock& g, double margin, Vec<D, double>& lo, Vec
         lo[d] = std::min(g.start[d], g.end[d]) - g.radius;
         hi[d] = std::max(g.start[d], g.end[d]) + g.radius;
         break;
+      case ShapeKind::Mesh: {
+        double mlo[3], mhi[3];
+        g.mesh->bounds(mlo, mhi);
+        lo[d] = mlo[d];
+        hi[d] = mhi[d];
+        break;
+      }
     }
     lo[d] -= margin;
     hi[d] += margin;

@@ -3,15 +3,17 @@
 // points by their distance: inside for solid blocks, within N layers of the surface for hollow
 // ones (outside the surface for containers, inside for hollow obstacles).
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "seiche/boundaries/motion.hpp"
 #include "seiche/core/vec.hpp"
+#include "seiche/geometry/mesh.hpp"
 
 namespace seiche {
 
-enum class ShapeKind { Box, Sphere, Cylinder };  // Sphere is a disc in 2-D
+enum class ShapeKind { Box, Sphere, Cylinder, Mesh };  // Sphere is a disc in 2-D; Mesh: 3-D, geometry/mesh.hpp
 enum class BlockKind { Fluid, Wall, Void };
 enum class Fill { Solid, Hollow };
 enum class Side { Outside, Inside };
@@ -22,6 +24,10 @@ struct GeometryBlock {
   double min[3] = {0, 0, 0}, max[3] = {0, 0, 0};     // box
   double center[3] = {0, 0, 0}, radius = 0;          // sphere / disc / cylinder radius
   double start[3] = {0, 0, 0}, end[3] = {0, 0, 0};   // cylinder axis end points
+  std::string mesh_file;                             // mesh: the file, as resolved (relative to the case file)
+  MeshTransform mesh_transform;                      // mesh: scale, rotation, translation
+  bool mesh_repair = false;                          // mesh: reverse inward normals, orient an inconsistent soup
+  std::shared_ptr<const TriangleMesh> mesh;          // mesh: loaded by the reader
   Fill fill = Fill::Solid;
   int layers = 0;                                    // hollow: wall thickness in dp
   Side side = Side::Outside;

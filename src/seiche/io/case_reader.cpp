@@ -570,6 +570,27 @@ void read_geometry(Reader& r, CaseSpec& c) {
       copy3(r.reals(p + "center"), g.center);
       r.need(p + "radius", g);
       allowed.insert({"center", "radius"});
+    } else if (shape == "mesh") {
+      if (c.dim != 3) r.fail(p + "shape", "\"mesh\" is a 3-D shape");
+      r.need(p + "file", g);
+      r.read(p + "scale", g);
+      r.read(p + "repair", g);
+      copy3(r.reals_or(p + "rotate", {0, 0, 0}), g.mesh_transform.rotate_deg);
+      copy3(r.reals_or(p + "translate", {0, 0, 0}), g.mesh_transform.translate);
+      const std::string given = g.mesh_file;
+      namespace fs = std::filesystem;
+      const fs::path file = fs::path(given).is_absolute() ? fs::path(given) : fs::path(c.file).parent_path() / given;
+      g.mesh_file = file.lexically_normal().string();
+      try {
+        g.mesh = TriangleMesh::load(g.mesh_file, g.mesh_transform, g.mesh_repair);
+      } catch (const MeshError& e) {
+        r.fail(p + "file", e.what());
+      }
+      r.derived(p + "mesh_triangles", fmt::format("{}", g.mesh->triangles()));
+      r.derived(p + "mesh_volume", fmt::format("{:.9g}", g.mesh->volume()));
+      r.derived(p + "mesh_digest", fmt::format("{:016x}", g.mesh->file_digest()));
+      if (g.mesh->repaired()) r.derived(p + "mesh_repaired", "true");
+      allowed.insert({"file", "scale", "rotate", "translate", "repair"});
     } else {
       if (c.dim != 3) r.fail(p + "shape", "\"cylinder\" is a 3-D shape; use \"box\" or \"disc\" in 2-D");
       copy3(r.reals(p + "start"), g.start);
@@ -592,6 +613,7 @@ void read_geometry(Reader& r, CaseSpec& c) {
         if (g.shape == ShapeKind::Cylinder && box_face)
           r.fail(p + "open", fmt::format("a cylinder's faces are \"start\" and \"end\", not \"{}\"", f));
         if (g.shape == ShapeKind::Sphere) r.fail(p + "open", "a disc or sphere has no faces to open");
+        if (g.shape == ShapeKind::Mesh) r.fail(p + "open", "a mesh has no named faces to open: cut the shell open with a void block after it");
       }
     } else {
       for (const char* k : {"layers", "side", "open"})

@@ -410,8 +410,8 @@ std::vector<KeySpec> make_schema() {
   s.push_back(key("geometry", VT::TableArray, "", "",
                   "Geometry blocks, filled in order on the lattice of spacing dp; later blocks override earlier ones where they overlap."));
   s.push_back(one_of(required(choices(key("geometry[].shape", VT::String, "", "",
-                                   "`box`, `disc` (2-D), `sphere` (3-D) or `cylinder` (3-D)."),
-                               {"box", "disc", "sphere", "cylinder"})), {ShapeKind::Box, ShapeKind::Sphere, ShapeKind::Sphere, ShapeKind::Cylinder}, &GeometryBlock::shape));
+                                   "`box`, `disc` (2-D), `sphere` (3-D), `cylinder` (3-D) or `mesh` (3-D: a closed triangle mesh from a file)."),
+                               {"box", "disc", "sphere", "cylinder", "mesh"})), {ShapeKind::Box, ShapeKind::Sphere, ShapeKind::Sphere, ShapeKind::Cylinder, ShapeKind::Mesh}, &GeometryBlock::shape));
   s.push_back(one_of(required(choices(key("geometry[].kind", VT::String, "", "",
                                    "`fluid`, `wall` (wall particles) or `void` (removes what earlier blocks put there)."),
                                {"fluid", "wall", "void"})), {BlockKind::Fluid, BlockKind::Wall, BlockKind::Void}, &GeometryBlock::kind));
@@ -421,6 +421,19 @@ std::vector<KeySpec> make_schema() {
   s.push_back(lands(positive(key("geometry[].radius", VT::Real, "", "m", "Disc, sphere, cylinder: radius.")), &GeometryBlock::radius));
   s.push_back(per_dim(key("geometry[].start", VT::RealArray, "", "m", "Cylinder: centre of the first end face.")));
   s.push_back(per_dim(key("geometry[].end", VT::RealArray, "", "m", "Cylinder: centre of the second end face.")));
+  s.push_back(lands(key("geometry[].file", VT::String, "", "",
+                  "Mesh: the file, relative to the case file: STL (ASCII or binary), OBJ, OFF or PLY, in the units `scale` "
+                  "turns into metres; a closed surface of triangles with outward normals (docs/user-guide.md, \"Meshes\")."),
+                  &GeometryBlock::mesh_file));
+  s.push_back(lands_at<GeometryBlock>(defaults_to(at_most(positive(key("geometry[].scale", VT::Real, "", "-",
+                  "Mesh: factor from the file's units to metres (0.001 for a file in millimetres), applied first.")), 1e6), 1.0),
+                  [](GeometryBlock& g) -> auto& { return g.mesh_transform.scale; }));
+  s.push_back(per_dim(key("geometry[].rotate", VT::RealArray, "[0, 0, 0]", "degrees",
+                  "Mesh: rotations about the x, y and z axes through the origin, in that order, after the scale.")));
+  s.push_back(per_dim(key("geometry[].translate", VT::RealArray, "[0, 0, 0]", "m", "Mesh: translation, applied last.")));
+  s.push_back(lands(defaults_to(key("geometry[].repair", VT::Boolean, "", "",
+                  "Mesh: reverse the normals of a surface that is inside out, and orient triangles that disagree, instead "
+                  "of refusing the file."), false), &GeometryBlock::mesh_repair));
   s.push_back(one_of(defaults_to(choices(key("geometry[].fill", VT::String, "", "",
                           "`solid` fills the shape; `hollow` makes a shell of `layers` lattice layers."),
                       {"solid", "hollow"}), std::string("solid")), {Fill::Solid, Fill::Hollow}, &GeometryBlock::fill));
