@@ -10,6 +10,7 @@ add_library(seiche_core
   seiche/schemes/shifting.cpp
   seiche/boundaries/free_surface.cpp
   seiche/boundaries/open_boundary.cpp
+  seiche/boundaries/floating_body.cpp
   seiche/integrators/integrator.cpp
   seiche/geometry/shapes.cpp
   seiche/geometry/mesh.cpp

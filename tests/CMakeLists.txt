@@ -27,6 +27,7 @@ seiche_test(unit_tests unit
   unit/wave_theory_test.cpp
   unit/open_boundary_test.cpp
   unit/mesh_test.cpp
+  unit/floating_body_test.cpp
   unit/checkpoint_test.cpp
   unit/particle_estimate_test.cpp
   unit/integrator_rates_test.cpp
@@ -60,7 +61,8 @@ seiche_test(physics_tests physics
   physics/halo_hook_test.cpp
   physics/wave_flume_test.cpp
   physics/two_layer_test.cpp
-  physics/open_boundary_test.cpp)
+  physics/open_boundary_test.cpp
+  physics/floating_body_test.cpp)
 
 # Its own executable: it takes the place of malloc for the whole process (to count allocations).
 seiche_test(allocation_tests physics physics/isph_allocation_test.cpp)

@@ -61,6 +61,7 @@ int check_dim(const CaseSpec& spec, const CheckOptions& copt, std::FILE* out) {
   const double steps = std::ceil(spec.end_time / std::min(dt_flow, spec.dt_max > 0 ? spec.dt_max : dt_flow));
   // This machine's speed on this case: steps timed here (the first, which warms the caches, left
   // out), up to about a second.
+  const FloatingBodies<D> bodies = sim.bodies();  // as built, before the timed steps move them
   std::size_t timed = 0;
   double rate = 0;
   {
@@ -103,6 +104,18 @@ int check_dim(const CaseSpec& spec, const CheckOptions& copt, std::FILE* out) {
              wcsph ? "" : ", and the pressure system of ISPH (a sparse row per fluid particle, 12 bytes per neighbour) "
                           "with its preconditioner");
   fmt::print(out, "output      {}\n", spec.output_dir);
+  // Floating bodies: what their particles make of them.
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    const BodyState& b = bodies.body(k);
+    std::string c, fixed;
+    for (int d = 0; d < D; ++d) c += fmt::format("{}{:.6g}", d ? ", " : "", b.c[d]);
+    for (const auto& f : spec.geometry[b.group].body.fixed) fixed += (fixed.empty() ? "" : ", ") + f;
+    fmt::print(out, "body        {}: mass {:.6g} {}, centre of mass ({}) m, inertia {} {}{}\n", spec.geometry[b.group].key,
+               b.mass, D == 2 ? "kg/m" : "kg", c,
+               D == 2 ? fmt::format("{:.6g}", b.inertia[2][2])
+                      : fmt::format("({:.6g}, {:.6g}, {:.6g})", b.inertia[0][0], b.inertia[1][1], b.inertia[2][2]),
+               D == 2 ? "kg m" : "kg m^2 (about x, y, z)", fixed.empty() ? "" : "; fixed: " + fixed);
+  }
   // Meshes: the surface's volume beside what the block's particles fill.
   for (std::size_t b = 0; b < spec.geometry.size(); ++b) {
     const GeometryBlock& g = spec.geometry[b];

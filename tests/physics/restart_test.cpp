@@ -1,7 +1,8 @@
 // A run stopped at a checkpoint and restarted ends in the same state, bit for bit, as one that
 // ran straight through; its probe series continue as if never interrupted. For each integrator,
 // for a case of two materials (whose particles keep their material through the checkpoint), and
-// for a channel with open boundaries (particles created and removed, the mass balance's sums).
+// for a channel with open boundaries (particles created and removed, the mass balance's sums),
+// and for a floating body (its velocity, spin and orientation through the checkpoint).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -50,8 +51,9 @@ void restart_matches(const CaseSpec& c, const std::string& tag) {
     for (int d = 0; d < 2; ++d)
       differing += (a.pos[i][d] != b.pos[i][d]) + (a.vel[i][d] != b.vel[i][d]) + (i < a.rho.size() && a.rho[i] != b.rho[i]);
   EXPECT_EQ(differing, 0u);
-  for (const char* f : {"probes/global.csv", "probes/pressure.csv"})
+  for (const char* f : {"probes/global.csv", "probes/pressure.csv", "probes/bodies.csv"})
     EXPECT_EQ(read_text((base / "split" / f).string()), read_text((base / "straight" / f).string())) << f;
+  EXPECT_EQ(fs::exists(base / "straight/probes/bodies.csv"), !resumed.bodies().empty());
   EXPECT_GT(read_text((base / "straight/probes/global.csv").string()).size(), 1000u);
   fs::remove_all(base);
 }
@@ -83,4 +85,13 @@ TEST(Restart, SameStateAsUninterruptedOpenBoundaries) {
                                                                 "[probes]\ninterval = 0.001"}});
   ASSERT_EQ(c.open_boundaries.size(), 2u);
   restart_matches(c, "open_boundaries");
+}
+
+TEST(Restart, SameStateAsUninterruptedFloatingBody) {
+  const CaseSpec c = edited_case(source("cases/floating_box_2d.toml"),
+                                 {{"\ndp = 0.01\n", "\ndp = 0.02\n"},
+                                  {"frame_interval = 0.05", "frame_interval = 0.01\ncheckpoint_interval = 0.5"},
+                                  {"[probes]\ninterval = 0.01", "[probes]\ninterval = 0.002"}});
+  ASSERT_TRUE(c.geometry[2].body.floating);
+  restart_matches(c, "floating_body");
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "seiche/boundaries/floating_body.hpp"
 #include "seiche/boundaries/motion.hpp"
 #include "seiche/core/vec.hpp"
 #include "seiche/geometry/mesh.hpp"
@@ -40,6 +41,7 @@ struct GeometryBlock {
   double jitter = 0;                                 // fluid: random displacement of each particle, at most jitter dp per axis
   long long seed = 1;                                // fluid: the jitter's seed
   MotionSpec motion;                                 // wall: prescribed motion
+  BodySpec body;                                     // wall: a floating body (its motion from the forces on it)
   int material = 0;                                  // fluid, wall: row of the case's material table
   std::string key;                                   // "geometry[i]", for messages
   bool operator==(const GeometryBlock&) const = default;

@@ -644,6 +644,29 @@ void read_geometry(Reader& r, CaseSpec& c) {
         r.fail(p + "seed", "applies with a jitter above 0 only");
       allowed.insert({"velocity", "pressure", "hydrostatic", "jitter", "seed"});
     }
+    if (g.kind == BlockKind::Wall && r.has(p + "body")) {
+      allowed.insert("body");
+      const std::string b = p + "body.";
+      g.body.floating = true;
+      if (r.has(b + "density") == r.has(b + "mass"))
+        r.fail(p + "body", "give the body's density or its mass (one of the two)");
+      if (r.has(b + "density")) r.read(b + "density", g);
+      else r.read(b + "mass", g);
+      g.body.fixed = r.strings_or(b + "fixed");
+      for (const auto& f : g.body.fixed)
+        if (f == "z" && c.dim == 2) r.fail(b + "fixed", "\"z\" is not an axis of a 2-D case");
+      if (g.fill != Fill::Solid && r.has(b + "density"))
+        r.fail(b + "density", "a hollow body's particles are its shell, not its volume: give body.mass instead");
+      if (r.has(p + "motion")) r.fail(p + "motion", "a floating body moves under its forces: it takes no prescribed motion");
+      if (c.walls == WallKind::Repulsive)
+        r.fail(p + "body", "floating bodies take walls.model = \"adami\" or \"dynamic\" (the repulsive walls' force on a body "
+                           "is not summed yet)");
+      if (c.scheme != SchemeKind::Wcsph)
+        r.fail(p + "body", "floating bodies take sph.scheme = \"wcsph\" (the body's force is summed from WCSPH's pair terms)");
+      if (const toml::node* bt = r.node(p + "body"); bt && bt->is_table())
+        for (auto&& [k, v] : *bt->as_table())
+          if (k.str() != "density" && k.str() != "mass" && k.str() != "fixed") r.fail(b + std::string(k.str()), "is not a body key");
+    }
     if (g.kind == BlockKind::Wall) {
       allowed.insert("motion");
       const std::string type = std::get<std::string>(r.read(p + "motion.type", g));

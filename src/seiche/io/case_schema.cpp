@@ -503,6 +503,17 @@ std::vector<KeySpec> make_schema() {
                   "(a half-cosine ramp: no jump in the paddle's velocity or acceleration).")), 1e6),
                   [](GeometryBlock& t) -> auto& { return t.motion.ramp; }));
   s.push_back(lands_at<GeometryBlock>(defaults_to(nonnegative(key("geometry[].motion.start", VT::Real, "", "s", "Time t0 at which the motion starts.")), 0.0), [](GeometryBlock& t) -> auto& { return t.motion.start; }));
+  s.push_back(lands_at<GeometryBlock>(range(key("geometry[].body.density", VT::Real, "", "kg/m^3",
+                  "Wall blocks: a floating body of this density (solid blocks): its mass is the density times the "
+                  "volume of its particles (count x dp^D); it moves as a rigid body under the fluid's force and "
+                  "gravity (boundaries/floating_body.hpp). WCSPH with Adami or dynamic walls."), 1e-3, 1e6),
+                  [](GeometryBlock& t) -> auto& { return t.body.density; }));
+  s.push_back(lands_at<GeometryBlock>(at_most(positive(key("geometry[].body.mass", VT::Real, "", "kg (kg/m in 2-D)",
+                  "Wall blocks: a floating body of this mass, in place of body.density.")), 1e12),
+                  [](GeometryBlock& t) -> auto& { return t.body.mass; }));
+  s.push_back(choices(key("geometry[].body.fixed", VT::StringArray, "[]", "",
+                  "Floating body: degrees of freedom held fixed: `x`, `y`, `z` (translation along an axis), `rotation`."),
+                  {"x", "y", "z", "rotation"}));
   // [[damping]]
   s.push_back(key("damping", VT::TableArray, "", "",
                   "Damping zones (boundaries/damping_zone.hpp): in each box the fluid's velocity is relaxed "

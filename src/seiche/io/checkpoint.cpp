@@ -19,7 +19,7 @@ namespace seiche {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'E', 'I', 'C', 'H', 'E', 'C', 'P'};
-constexpr std::uint32_t kVersion = 4;  // 2: XXH3-64 trailer, settings, series digests; 3: the material field; 4: open boundaries' identities and mass balance
+constexpr std::uint32_t kVersion = 4;  // 2: XXH3-64 trailer, settings, series digests; 3: the material field; 4: open boundaries' identities and mass balance, floating bodies
 constexpr std::size_t kTrailer = sizeof(std::uint64_t);
 
 class Out {
@@ -99,6 +99,8 @@ void put_state(Out& o, const RunState& rs) {
   o.put(rs.initial_mass);
   o.put(rs.inflow_mass);
   o.put(rs.outflow_mass);
+  o.put<std::uint64_t>(rs.bodies.size());
+  for (double v : rs.bodies) o.put(v);
   o.put(rs.frame_index);
   o.put(rs.next_frame);
   o.put(rs.next_probe);
@@ -127,6 +129,8 @@ void get_state(In& in, RunState& rs) {
   rs.initial_mass = in.get<double>();
   rs.inflow_mass = in.get<double>();
   rs.outflow_mass = in.get<double>();
+  rs.bodies.resize(in.count(sizeof(double), "body values"));
+  for (auto& v : rs.bodies) v = in.get<double>();
   rs.frame_index = in.get<std::uint64_t>();
   rs.next_frame = in.get<double>();
   rs.next_probe = in.get<double>();

@@ -21,6 +21,7 @@ struct RunState {
   std::uint64_t next_id = 0;          // the identity the next particle made takes (open boundaries)
   // Open boundaries' mass balance: the fluid's mass at t = 0 and what entered and left it since.
   double initial_mass = 0, inflow_mass = 0, outflow_mass = 0;
+  std::vector<double> bodies;         // floating bodies' states (FloatingBodies::state)
   std::uint64_t frame_index = 0;      // next VTU frame number
   double next_frame = 0, next_probe = 0, next_checkpoint = 0;
   std::vector<PvdEntry> frames;       // frames written so far

@@ -132,6 +132,7 @@ Simulation<D>::Simulation(const CaseSpec& spec, const RunOptions& opt)
   dir_ = opt_.output_dir.empty() ? spec_.output_dir : opt_.output_dir;
 
   setup_open_boundaries();
+  setup_bodies();
   domain_bounds<D>(spec_, ps_, lo_, hi_);
   // A block that reaches past a given domain would lose its particles there at the first step
   // (walls thinner than the kernel support, without a word): an input error instead.
@@ -235,6 +236,13 @@ Simulation<D>::Simulation(const CaseSpec& spec, const RunOptions& opt)
         throw InputError({"", "--restart", 0, 0},
                          fmt::format("{}/checkpoint.bin is damaged: particle {} has material {}, and the case has {}",
                                      dir_, i, int(ps_.material[i]), materials));
+    if (!bodies_.empty()) {
+      try {
+        bodies_.set_state(saved.bodies);
+      } catch (const std::runtime_error& e) {
+        throw InputError({"", "--restart", 0, 0}, fmt::format("{}/checkpoint.bin: {}", dir_, e.what()));
+      }
+    }
     saved.integrator.cfl = rs_.integrator.cfl;  // settings come from the case file
     saved.integrator.dt_max = rs_.integrator.dt_max;
     saved.integrator.verlet_euler_every = rs_.integrator.verlet_euler_every;
@@ -316,7 +324,9 @@ void Simulation<D>::open_outputs() {
   const std::string pp = dir_ + "/probes/pressure.csv", lp = dir_ + "/probes/level.csv", gp = dir_ + "/probes/global.csv";
   const std::string sp = dir_ + "/probes/solver.csv";
   if (isph()) solver_csv_ = std::make_unique<CsvSeries>();
-  const std::size_t nseries = solver_csv_ ? 4 : 3;
+  if (!bodies_.empty()) bodies_csv_ = std::make_unique<CsvSeries>();
+  const std::string bp = dir_ + "/probes/bodies.csv";
+  const std::size_t nseries = 3 + (solver_csv_ ? 1 : 0) + (bodies_csv_ ? 1 : 0);
   if (opt_.restart) {
     if (rs_.csv_lengths.size() != nseries)
       throw InputError({"", "--restart", 0, 0}, fmt::format("{}/checkpoint.bin holds {} probe series, and this case writes {}",
@@ -326,6 +336,7 @@ void Simulation<D>::open_outputs() {
       level_csv_->resume(lp, rs_.csv_lengths[1], rs_.csv_digests[1]);
       global_csv_->resume(gp, rs_.csv_lengths[2], rs_.csv_digests[2]);
       if (solver_csv_) solver_csv_->resume(sp, rs_.csv_lengths[3], rs_.csv_digests[3]);
+      if (bodies_csv_) bodies_csv_->resume(bp, rs_.csv_lengths[nseries - 1], rs_.csv_digests[nseries - 1]);
     } catch (const std::runtime_error& e) {
       throw InputError({"", "--restart", 0, 0}, e.what());
     }
@@ -333,6 +344,7 @@ void Simulation<D>::open_outputs() {
     pressure_csv_->create(pp, pnames);
     level_csv_->create(lp, lnames);
     global_csv_->create(gp, gnames);
+    if (bodies_csv_) bodies_csv_->create(bp, bodies_.columns());
     if (solver_csv_)
       solver_csv_->create(sp, {"step", "dt", "iterations", "residual", "tolerance", "unknowns", "free_surface", "pinned", "retries"});
   }
@@ -422,6 +434,26 @@ void Simulation<D>::setup_open_boundaries() {
   open_.fill(ps_, group, next);
   rs_.next_id = next;
   w->set_open_boundaries(&open_);
+}
+
+template <int D>
+void Simulation<D>::setup_bodies() {
+  std::vector<std::uint16_t> groups;
+  std::vector<BodySpec> specs;
+  for (std::size_t b = 0; b < spec_.geometry.size(); ++b)
+    if (spec_.geometry[b].body.floating) {
+      groups.push_back(static_cast<std::uint16_t>(b));
+      specs.push_back(spec_.geometry[b].body);
+    }
+  if (groups.empty()) return;
+  Wcsph<D>* w = std::get_if<Wcsph<D>>(&scheme_);
+  if (!w) throw InputError(spec_.place_of("sph.scheme"), "floating bodies need sph.scheme = \"wcsph\"");
+  try {
+    bodies_.setup(groups, specs, spec_.dp, w->settings().gravity, ps_);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(spec_.place_of(fmt::format("geometry[{}].body", groups[0])), e.what());
+  }
+  w->set_bodies(&bodies_);
 }
 
 template <int D>
@@ -543,6 +575,7 @@ double Simulation<D>::step() {
   }
   rs_.time += dt;
   times_.integration += seconds_since(t0) - (times_.pairs + times_.boundary + times_.integration - inside0);
+  bodies_.advance(dt);  // floating bodies: velocities from the forces of the step's last evaluation
   if (shifting_.model != ShiftingModel::None) {
     ScopedTimer timer(&times_.pairs);
     shift_particles(cells_, ps_, shifting_, dt);
@@ -643,6 +676,7 @@ void Simulation<D>::sample_probes() {
   pressure_csv_->row(rs_.time, pv);
   level_csv_->row(rs_.time, lv);
   global_csv_->row(rs_.time, gv);
+  if (bodies_csv_) bodies_csv_->row(rs_.time, bodies_.row());
 }
 
 template <int D>
@@ -657,6 +691,12 @@ void Simulation<D>::write_checkpoint_now() {
     rs_.csv_lengths.push_back(solver_csv_->length());
     rs_.csv_digests.push_back(solver_csv_->digest());
   }
+  if (bodies_csv_) {
+    bodies_csv_->flush();
+    rs_.csv_lengths.push_back(bodies_csv_->length());
+    rs_.csv_digests.push_back(bodies_csv_->digest());
+  }
+  rs_.bodies = bodies_.state();
   write_checkpoint<D>(dir_ + "/checkpoint.bin", rs_, ps_);
 }
 

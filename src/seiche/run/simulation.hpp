@@ -70,6 +70,7 @@ class Simulation {
   const Isph<D>* isph() const { return std::get_if<Isph<D>>(&scheme_); }
   double support() const;
   const RunState& state() const { return rs_; }
+  const FloatingBodies<D>& bodies() const { return bodies_; }
   const StageTimes& stage_times() const { return times_; }
   const std::string& output_dir() const { return dir_; }
 
@@ -83,7 +84,8 @@ class Simulation {
  private:
   void sort_particles();
   void remove_escaped();
-  void setup_open_boundaries();  // the zones' buffers at the start, and the checks of their place
+  void setup_open_boundaries();
+  void setup_bodies();  // the zones' buffers at the start, and the checks of their place
   void pass_open_boundaries(double dt);  // after a step: what crossed them
   double fluid_mass() const;
   void check_state(double dt) const;
@@ -105,6 +107,7 @@ class Simulation {
   Scheme<D> scheme_;
   ShiftingSettings shifting_;
   OpenBoundaries<D> open_;
+  FloatingBodies<D> bodies_;
   RunState rs_;
   Vec<D, double> lo_{}, hi_{};
   double end_time_ = 0;
@@ -114,6 +117,7 @@ class Simulation {
   std::vector<std::string_view> derived_fields_;  // recomputed before use: not carried through the sort
   std::unique_ptr<CsvSeries> pressure_csv_, level_csv_, global_csv_;
   std::unique_ptr<CsvSeries> solver_csv_;  // ISPH: one row per pressure solve
+  std::unique_ptr<CsvSeries> bodies_csv_;  // floating bodies: probes/bodies.csv
   StageTimes times_;
   std::unique_ptr<RunLock> lock_;  // the output directory, for this run alone
 };

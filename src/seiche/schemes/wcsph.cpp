@@ -494,6 +494,54 @@ real rates_pass(const CellList<D>& cells, ParticleSet<D>& ps, const PairStage<D>
   return reduce_tallies(tally, counts);
 }
 
+// The fluid's force on each particle of a floating body (boundaries/floating_body.hpp): for body
+// particle b, F_b = -sum_a m_a (du_a/dt due to b) over its fluid neighbours a, from the same pair
+// function as the fluid's rates (a's share of the pair a-b, b a wall), so that what the body
+// receives is what the fluid lost. Writes force[b] for body particles (zero elsewhere).
+template <int D, class K, bool Laminar, bool Antuono, bool Ghost, bool Multi>
+void body_force_pass(const CellList<D>& cells, const ParticleSet<D>& ps, const PairStage<D>& st, const K& kern,
+                     const RatesConstants& k, const MaterialConstants& mk, const Vec<D>& gravity,
+                     const FloatingBodies<D>& bodies, std::vector<Vec<D>>& force, std::vector<NeighborBuffer<D>>& buffers) {
+  const StageView<D> view(st);
+  force.assign(ps.size(), Vec<D>::zero());
+  const std::int32_t nmat = static_cast<std::int32_t>(mk.k.size());
+  for_each_particle(cells, [&](std::uint32_t b, const NeighborRange<D>* R, int nr) {
+    if (ps.kind[b] != kWall || bodies.body_of(ps.group[b]) < 0) return;
+    const StageView<D> v = view;
+    NeighborBuffer<D>& nb = buffers[static_cast<std::size_t>(Exec::thread())];
+    real xb[D];
+    for (int d = 0; d < D; ++d) xb[d] = v.x[d][b];
+    collect_neighbors<D>(v.x, xb, R, nr, k.support2, nb);
+    Vec<D> f = Vec<D>::zero();
+    for (std::uint32_t j = 0; j < nb.n; ++j) {
+      const std::int32_t a = nb.idx[j];
+      if (v.fl[a] == real(0)) continue;  // fluid (and open-boundary buffer) neighbours
+      Vec<D> dx, u_ab, uv_ab, g_ab;
+      for (int d = 0; d < D; ++d) {
+        dx[d] = -nb.dx[d][j];  // x_a - x_b
+        u_ab[d] = v.u[d][a] - v.u[d][b];
+        uv_ab[d] = Ghost ? v.u[d][a] - v.uv[d][b] : u_ab[d];
+        g_ab[d] = Antuono ? v.g[d][a] + v.g[d][b] : real(0);
+      }
+      PairCoeffs pc{real(1), real(0), real(0), real(0)};
+      RatesConstants ka = k;
+      if constexpr (Multi) {
+        const std::int32_t ma = v.mat[a], mb = v.mat[b];
+        ka = mk.k[static_cast<std::size_t>(ma)];
+        pc.same = ma == mb ? real(1) : real(0);
+        pc.avisc = mk.avisc[static_cast<std::size_t>(ma * nmat + mb)];
+        pc.nu_i = mk.nu[static_cast<std::size_t>(ma)];
+        pc.nu_j = mk.nu[static_cast<std::size_t>(mb)];
+      }
+      const PairOut<D> o = wcsph_pair<D, K, Laminar, Antuono, false, true, false, Multi>(
+          kern, ka, pc, gravity, real(0), dx, u_ab, uv_ab, -uv_ab, g_ab, nb.r2[j], v.mass[a], v.mass[b], real(0), v.rho[a],
+          v.rho[b], v.pr2[a], v.pr2[b]);
+      f -= o.acc_a * v.mass[a];
+    }
+    force[b] = f;
+  });
+}
+
 // The constants of one material's particles in the pair pass.
 template <int D>
 RatesConstants rates_constants(const WcsphSettings<D>& s, const Material& m) {
@@ -557,6 +605,26 @@ real rates_pass(const CellList<D>& cells, ParticleSet<D>& ps, PairStage<D>& st, 
   return s.walls == WallKind::Repulsive ? walls(F{}, T{}) : walls(F{}, F{});
 }
 
+template <int D, class K>
+void body_force_pass(const CellList<D>& cells, const ParticleSet<D>& ps, const PairStage<D>& st, const K& kern,
+                     const WcsphSettings<D>& s, const FloatingBodies<D>& bodies, std::vector<Vec<D>>& force,
+                     std::vector<NeighborBuffer<D>>& buffers) {
+  const bool laminar = s.viscosity == ViscosityKind::Laminar, antuono = s.diffusion == DiffusionKind::Antuono;
+  const bool multi = s.multi_material(), ghost = s.walls == WallKind::Adami && s.no_slip;
+  const RatesConstants k = rates_constants(s, s.materials[0]);
+  const MaterialConstants mk = multi ? material_constants(s) : MaterialConstants{};
+  auto run = [&](auto lam, auto ant, auto gh, auto mul) {
+    body_force_pass<D, K, decltype(lam)::value, decltype(ant)::value, decltype(gh)::value, decltype(mul)::value>(
+        cells, ps, st, kern, k, mk, s.gravity, bodies, force, buffers);
+  };
+  using T = std::true_type;
+  using F = std::false_type;
+  auto g = [&](auto lam, auto ant, auto mul) { ghost ? run(lam, ant, T{}, mul) : run(lam, ant, F{}, mul); };
+  auto m = [&](auto lam, auto ant) { multi ? g(lam, ant, T{}) : g(lam, ant, F{}); };
+  if (laminar) antuono ? m(T{}, T{}) : m(T{}, F{});
+  else antuono ? m(F{}, T{}) : m(F{}, F{});
+}
+
 }  // namespace
 
 template <int D>
@@ -612,6 +680,9 @@ TimeStepLimits Wcsph<D>::evaluate(const CellList<D>& cells, ParticleSet<D>& ps, 
       group_accel_.assign(std::max<std::size_t>(motions_.size(), 1), Vec<D>::zero());
       for (std::size_t g = 0; g < motions_.size(); ++g)
         group_accel_[g] = motions_[g].acceleration(t).template cast<real>();
+      if (bodies_)  // a floating body's: its acceleration at the last advance
+        for (std::size_t b = 0; b < bodies_->size(); ++b)
+          for (int d = 0; d < D; ++d) group_accel_[bodies_->body(b).group][d] = static_cast<real>(bodies_->body(b).accel[d]);
       adami_wall_pass(cells, ps, stage_, kern, support2, mats, s_.gravity, group_accel_, s_.ghost_velocity,
                       s_.dp, buffers_);
       halo(HaloPoint::WallState);
@@ -626,6 +697,11 @@ TimeStepLimits Wcsph<D>::evaluate(const CellList<D>& cells, ParticleSet<D>& ps, 
     TimeStepLimits lim;
     lim.max_visc_speed = riemann ? riemann_rates_pass(cells, ps, stage_, s_, buffers_, counts_)
                                  : rates_pass(cells, ps, stage_, kern, s_, buffers_, counts_);
+    if (bodies_ && !bodies_->empty()) {
+      ScopedTimer body_timer(slot(&StageTimes::boundary));
+      body_force_pass(cells, ps, stage_, kern, s_, *bodies_, body_force_, buffers_);
+      bodies_->gather_forces(ps, body_force_);
+    }
     if (s_.walls == WallKind::Repulsive) {
       ScopedTimer wall_timer(slot(&StageTimes::boundary));
       repulsive_wall_pass(cells, ps, s_.support(), s_.repulsion_k / s_.repulsion_beta);
@@ -665,9 +741,11 @@ void Wcsph<D>::density_filter(const CellList<D>& cells, ParticleSet<D>& ps) cons
 
 template <int D>
 void Wcsph<D>::move_walls(ParticleSet<D>& ps, double t0, double t1) const {
-  if (!any_moving_wall()) return;
+  const bool bodies = bodies_ && !bodies_->empty();
+  if (!any_moving_wall() && !bodies) return;
   ScopedTimer timer(slot(&StageTimes::boundary));
   move_wall_blocks(motions_, ps, t0, t1);
+  if (bodies) bodies_->move(ps, t1 - t0);
 }
 
 template class Wcsph<2>;

@@ -20,6 +20,7 @@
 #include "seiche/physics/riemann.hpp"
 #include "seiche/physics/time_step.hpp"
 #include "seiche/neighbors/neighbor_buffer.hpp"
+#include "seiche/boundaries/floating_body.hpp"
 #include "seiche/boundaries/open_boundary.hpp"
 #include "seiche/schemes/halo.hpp"
 #include "seiche/schemes/pair_stage.hpp"
@@ -121,6 +122,9 @@ class Wcsph {
   // Open boundaries whose buffer particles' state is imposed at the start of each evaluation
   // (boundaries/open_boundary.hpp); none when null. Not owned.
   void set_open_boundaries(const OpenBoundaries<D>* ob) { open_ = ob; }
+  // Floating bodies (boundaries/floating_body.hpp): each evaluation sums the fluid's force on
+  // their particles into them, and move_walls moves them rigidly; none when null. Not owned.
+  void set_bodies(FloatingBodies<D>* b) { bodies_ = b; }
 
   // Pairs seen by the rates pass since construction: candidates tested (from the cells),
   // neighbours within the support (each particle's, itself included) and pair evaluations (a pair
@@ -141,6 +145,8 @@ class Wcsph {
   StageTimes* times_ = nullptr;
   HaloHook<D> halo_;
   const OpenBoundaries<D>* open_ = nullptr;
+  FloatingBodies<D>* bodies_ = nullptr;
+  mutable std::vector<Vec<D>> body_force_;  // per particle: the fluid's force on a body particle
   mutable PairStage<D> stage_;  // reused between evaluations: no allocation per step
   mutable std::vector<NeighborBuffer<D>> buffers_;  // one per thread
   mutable std::vector<Vec<D>> group_accel_;         // acceleration of each block's walls

@@ -1,0 +1,76 @@
+#pragma once
+// Floating bodies: a wall block whose motion is not prescribed but follows from the forces of the
+// fluid and gravity (geometry[].body). Its particles are wall particles to the fluid (the case's
+// wall model, Adami or dynamic); the scheme sums, for each body particle k, the reaction to what
+// k does to its fluid neighbours, F_k = -sum_a m_a (du_a/dt due to k) (the pair terms of WCSPH,
+// so that momentum is exchanged exactly), and the body moves as a rigid body under
+// F = sum F_k + M g and T = sum (x_k - c) x F_k: its velocity and angular momentum advance by an
+// explicit step after each time step, the particles move rigidly with that velocity and angular
+// velocity during the next (as DualSPHysics couples its floating bodies). Degrees of freedom can
+// be held fixed. 3-D rotation with a unit quaternion; 2-D rotation about z.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "seiche/particles/particle_set.hpp"
+
+namespace seiche {
+
+// What a case says of a body (geometry[].body).
+struct BodySpec {
+  bool floating = false;
+  double density = 0;  // kg/m^3: mass = density x the particles' volume (count x dp^D); or
+  double mass = 0;     // kg (kg/m in 2-D), when given
+  std::vector<std::string> fixed;  // "x", "y", "z" (translation), "rotation" (all rotation)
+  bool operator==(const BodySpec&) const = default;
+};
+
+struct BodyState {
+  std::uint16_t group = 0;  // its geometry block
+  double mass = 0;
+  double inertia[3][3] = {};  // about the centre of mass, in the body's frame (2-D: [2][2] alone)
+  double c[3] = {}, v[3] = {}, w[3] = {};  // centre of mass, velocity, angular velocity (world frame)
+  double q[4] = {1, 0, 0, 0};              // orientation (w, x, y, z): body frame to world
+  double force[3] = {}, torque[3] = {};    // the fluid's on the body at the last evaluation
+  bool fix[6] = {};                        // x, y, z, rotation about x, y, z
+  double accel[3] = {};                    // F / M + g at the last advance (the Adami walls' extrapolation)
+};
+
+template <int D>
+class FloatingBodies {
+ public:
+  // The bodies of the blocks with body.floating, from their particles in ps: mass from the
+  // density (or given), centre of mass and inertia of the particles as equal point masses.
+  void setup(const std::vector<std::uint16_t>& groups, const std::vector<BodySpec>& specs, double dp, const Vec<D>& gravity,
+             const ParticleSet<D>& ps);
+  bool empty() const { return bodies_.empty(); }
+  std::size_t size() const { return bodies_.size(); }
+  const BodyState& body(std::size_t b) const { return bodies_[b]; }
+  // Index of the body of geometry block g, or -1.
+  int body_of(std::uint16_t g) const { return g < index_.size() ? index_[g] : -1; }
+  const std::vector<int>& index() const { return index_; }
+
+  // Moves the body particles rigidly over dt with each body's velocity and angular velocity, and
+  // sets their velocities; advances the bodies' centres and orientations with them.
+  void move(ParticleSet<D>& ps, double dt);
+  // Sums the per-particle forces (in particle order, whatever the thread count) into each body's
+  // force and torque.
+  void gather_forces(const ParticleSet<D>& ps, const std::vector<Vec<D>>& particle_force);
+  // Advances velocity and angular velocity over dt under the last forces and gravity.
+  void advance(double dt);
+
+  // The state as numbers (checkpoints) and back.
+  std::vector<double> state() const;
+  void set_state(const std::vector<double>& s);
+  // CSV column names and one row of values (probes/bodies.csv).
+  std::vector<std::string> columns() const;
+  std::vector<double> row() const;
+
+ private:
+  std::vector<BodyState> bodies_;
+  std::vector<int> index_;  // geometry block -> body, -1 for none
+  double gravity_[3] = {};
+};
+
+}  // namespace seiche
