@@ -6,7 +6,8 @@ docs/validation.md, after a fix that changes only those cases:
     scripts/splice-validation-sections.py /tmp/cav
 
 For each case section of DIR/report.md ("## <title>" to the next "## "), the section of the same
-title in docs/validation.md is replaced, the case's rows of the summary table are replaced by the
+title in docs/validation.md is replaced (a case the file does not have yet is appended, its rows
+at the ends of the summary's tables), the case's rows of the summary table are replaced by the
 new report's, its row of the wall-time table gets the new time marked "(rerun)", and the figures
 the new section shows are copied to docs/validation/. The lines of the header that say which
 sections come from reruns are left to the person who runs this (the script prints the run's
@@ -112,6 +113,26 @@ def splice_part(old, new, names):
     return old
 
 
+def add_sections(doc, new, new_secs, titles):
+    """doc with the sections `titles` of the report `new` appended, their check rows at the end of the
+    summary's check table and their wall-time rows before its total."""
+    for title in titles:
+        a, b = new_secs[title]
+        body = new[a:b].replace("](plots/", "](validation/")
+        doc = doc.rstrip("\n") + "\n\n" + body.rstrip("\n") + "\n"
+    lines = doc.splitlines()
+    checks = table_rows(new, "| case | check |")
+    head = next(i for i, line in enumerate(lines) if line.startswith("| case | check |"))
+    end = head + 2
+    while end < len(lines) and lines[end].startswith("|"):
+        end += 1
+    lines[end:end] = [r for r in checks for t in titles if r.startswith(f"| {t} |")]
+    times = [r for r in table_rows(new, "| case | wall time |") for t in titles if r.startswith(f"| [{t}](")]
+    total = next(i for i, line in enumerate(lines) if line.startswith("| all ("))
+    lines[total:total] = times
+    return "\n".join(lines) + "\n"
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
@@ -124,10 +145,15 @@ def main():
     cases = [t for t in new_secs if t != "Summary"]
     doc_secs = sections(doc)
     missing = [t for t in cases if t not in doc_secs]
-    if missing:
-        sys.exit(f"splice-validation-sections: docs/validation.md has no section {missing}")
     header = next((line for line in new.splitlines() if line.startswith("Made by")), "")
     m = re.search(r"--formulation((?: +(?:wcsph|riemann|isph|dbc))+)", header)
+    if missing and m:
+        sys.exit(f"splice-validation-sections: docs/validation.md has no section {missing} (a new case: run it whole)")
+    if missing:  # new cases: their sections go at the end, their rows at the ends of the two summary tables
+        doc = add_sections(doc, new, new_secs, missing)
+        doc_secs = sections(doc)
+        print(f"splice-validation-sections: new section(s) {missing}; the header's list of runs and the total wall "
+              f"time are left to you")
     if m:
         keys = m.group(1).split()
         if "wcsph" in keys:

@@ -14,6 +14,7 @@ add_library(seiche_core
   seiche/integrators/integrator.cpp
   seiche/geometry/shapes.cpp
   seiche/geometry/mesh.cpp
+  seiche/geometry/heightmap.cpp
   seiche/geometry/lattice_fill.cpp
   seiche/geometry/build_particles.cpp
   seiche/geometry/particle_estimate.cpp

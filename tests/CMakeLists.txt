@@ -27,6 +27,7 @@ seiche_test(unit_tests unit
   unit/wave_theory_test.cpp
   unit/open_boundary_test.cpp
   unit/mesh_test.cpp
+  unit/heightmap_test.cpp
   unit/floating_body_test.cpp
   unit/checkpoint_test.cpp
   unit/particle_estimate_test.cpp

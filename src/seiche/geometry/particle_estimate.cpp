@@ -34,6 +34,13 @@ double grown_volume(const GeometryBlock& g, int dim, double t) {
     }
     case ShapeKind::Mesh:  // the volume grown by its area times t, to first order
       return std::max(0.0, g.mesh->volume() + g.mesh->area() * t);
+    case ShapeKind::HeightMap: {  // about: the extent times the mean of the highest and lowest heights above the bottom
+      const HeightMap& H = *g.heights;
+      double v = std::max(0.0, 0.5 * (H.z_min() + H.z_max()) - g.bottom + t);
+      v *= std::max(0.0, H.x_max() - H.x_min() + 2 * t);
+      if (dim == 3) v *= std::max(0.0, H.y_max() - H.y_min() + 2 * t);
+      return v;
+    }
   }
   return 0;
 }

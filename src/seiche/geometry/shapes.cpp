@@ -55,6 +55,20 @@ double signed_distance(const GeometryBlock& g, const Vec<D, double>& x) {
       }
       break;  // the reader takes meshes in 3-D only
     }
+    case ShapeKind::HeightMap: {
+      // Below the surface z(x[, y]) (the last axis is vertical), above `bottom`, within the data's
+      // horizontal extent: there the distance to the plane of the local slope (negative below the
+      // surface), elsewhere outside. Only the surface counts as a face, so that a hollow bed is
+      // its layers under the surface (no shell along its bottom and sides).
+      const HeightMap& H = *g.heights;
+      const double v = x[D - 1];
+      bool within = v >= g.bottom && x[0] >= H.x_min() && x[0] <= H.x_max();
+      if constexpr (D == 3) within = within && x[1] >= H.y_min() && x[1] <= H.y_max();
+      if (!within) return 1e300;
+      double slope = 0;
+      const double h = H.height(x[0], D == 3 ? x[1] : 0.0, &slope);
+      return (v - h) / std::sqrt(1 + slope * slope);
+    }
   }
   return 1e300;
 }
@@ -106,6 +120,17 @@ void shape_bounds(const GeometryBlock& g, double margin, Vec<D, double>& lo, Vec
         g.mesh->bounds(mlo, mhi);
         lo[d] = mlo[d];
         hi[d] = mhi[d];
+        break;
+      }
+      case ShapeKind::HeightMap: {
+        const HeightMap& H = *g.heights;
+        if (d == D - 1) {
+          lo[d] = g.bottom;
+          hi[d] = H.z_max();
+        } else {
+          lo[d] = d == 0 ? H.x_min() : H.y_min();
+          hi[d] = d == 0 ? H.x_max() : H.y_max();
+        }
         break;
       }
     }

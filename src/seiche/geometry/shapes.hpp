@@ -10,11 +10,12 @@
 #include "seiche/boundaries/floating_body.hpp"
 #include "seiche/boundaries/motion.hpp"
 #include "seiche/core/vec.hpp"
+#include "seiche/geometry/heightmap.hpp"
 #include "seiche/geometry/mesh.hpp"
 
 namespace seiche {
 
-enum class ShapeKind { Box, Sphere, Cylinder, Mesh };  // Sphere is a disc in 2-D; Mesh: 3-D, geometry/mesh.hpp
+enum class ShapeKind { Box, Sphere, Cylinder, Mesh, HeightMap };  // Sphere is a disc in 2-D; Mesh: 3-D, geometry/mesh.hpp; HeightMap: geometry/heightmap.hpp
 enum class BlockKind { Fluid, Wall, Void };
 enum class Fill { Solid, Hollow };
 enum class Side { Outside, Inside };
@@ -29,6 +30,8 @@ struct GeometryBlock {
   MeshTransform mesh_transform;                      // mesh: scale, rotation, translation
   bool mesh_repair = false;                          // mesh: reverse inward normals, orient an inconsistent soup
   std::shared_ptr<const TriangleMesh> mesh;          // mesh: loaded by the reader
+  std::shared_ptr<const HeightMap> heights;          // heightmap: loaded by the reader (from mesh_file)
+  double bottom = 0;                                 // heightmap: the shape's lowest height (m)
   Fill fill = Fill::Solid;
   int layers = 0;                                    // hollow: wall thickness in dp
   Side side = Side::Outside;

@@ -591,6 +591,22 @@ void read_geometry(Reader& r, CaseSpec& c) {
       r.derived(p + "mesh_digest", fmt::format("{:016x}", g.mesh->file_digest()));
       if (g.mesh->repaired()) r.derived(p + "mesh_repaired", "true");
       allowed.insert({"file", "scale", "rotate", "translate", "repair"});
+    } else if (shape == "heightmap") {
+      r.need(p + "file", g);
+      namespace fs = std::filesystem;
+      const fs::path file = fs::path(g.mesh_file).is_absolute() ? fs::path(g.mesh_file) : fs::path(c.file).parent_path() / g.mesh_file;
+      g.mesh_file = file.lexically_normal().string();
+      try {
+        g.heights = HeightMap::load(g.mesh_file, c.dim);
+      } catch (const HeightMapError& e) {
+        r.fail(p + "file", e.what());
+      }
+      r.read(p + "bottom", g, g.heights->z_min() - support);
+      if (!(g.bottom < g.heights->z_min()))
+        r.fail(p + "bottom", fmt::format("must lie below the lowest height of the bed, {:g} m", g.heights->z_min()));
+      r.derived(p + "heights", fmt::format("{} points, z from {:.6g} to {:.6g} m", g.heights->points(), g.heights->z_min(),
+                                           g.heights->z_max()));
+      allowed.insert({"file", "bottom"});
     } else {
       if (c.dim != 3) r.fail(p + "shape", "\"cylinder\" is a 3-D shape; use \"box\" or \"disc\" in 2-D");
       copy3(r.reals(p + "start"), g.start);
@@ -614,6 +630,7 @@ void read_geometry(Reader& r, CaseSpec& c) {
           r.fail(p + "open", fmt::format("a cylinder's faces are \"start\" and \"end\", not \"{}\"", f));
         if (g.shape == ShapeKind::Sphere) r.fail(p + "open", "a disc or sphere has no faces to open");
         if (g.shape == ShapeKind::Mesh) r.fail(p + "open", "a mesh has no named faces to open: cut the shell open with a void block after it");
+        if (g.shape == ShapeKind::HeightMap) r.fail(p + "open", "a bed has no named faces to open");
       }
     } else {
       for (const char* k : {"layers", "side", "open"})

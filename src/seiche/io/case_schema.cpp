@@ -410,8 +410,9 @@ std::vector<KeySpec> make_schema() {
   s.push_back(key("geometry", VT::TableArray, "", "",
                   "Geometry blocks, filled in order on the lattice of spacing dp; later blocks override earlier ones where they overlap."));
   s.push_back(one_of(required(choices(key("geometry[].shape", VT::String, "", "",
-                                   "`box`, `disc` (2-D), `sphere` (3-D), `cylinder` (3-D) or `mesh` (3-D: a closed triangle mesh from a file)."),
-                               {"box", "disc", "sphere", "cylinder", "mesh"})), {ShapeKind::Box, ShapeKind::Sphere, ShapeKind::Sphere, ShapeKind::Cylinder, ShapeKind::Mesh}, &GeometryBlock::shape));
+                                   "`box`, `disc` (2-D), `sphere` (3-D), `cylinder` (3-D), `mesh` (3-D: a closed triangle mesh from a file) "
+                                   "or `heightmap` (a bed: what lies below heights from a file)."),
+                               {"box", "disc", "sphere", "cylinder", "mesh", "heightmap"})), {ShapeKind::Box, ShapeKind::Sphere, ShapeKind::Sphere, ShapeKind::Cylinder, ShapeKind::Mesh, ShapeKind::HeightMap}, &GeometryBlock::shape));
   s.push_back(one_of(required(choices(key("geometry[].kind", VT::String, "", "",
                                    "`fluid`, `wall` (wall particles) or `void` (removes what earlier blocks put there)."),
                                {"fluid", "wall", "void"})), {BlockKind::Fluid, BlockKind::Wall, BlockKind::Void}, &GeometryBlock::kind));
@@ -423,8 +424,13 @@ std::vector<KeySpec> make_schema() {
   s.push_back(per_dim(key("geometry[].end", VT::RealArray, "", "m", "Cylinder: centre of the second end face.")));
   s.push_back(lands(key("geometry[].file", VT::String, "", "",
                   "Mesh: the file, relative to the case file: STL (ASCII or binary), OBJ, OFF or PLY, in the units `scale` "
-                  "turns into metres; a closed surface of triangles with outward normals (docs/user-guide.md, \"Meshes\")."),
+                  "turns into metres; a closed surface of triangles with outward normals (docs/user-guide.md, \"Meshes\"). "
+                  "Heightmap: in 2-D a CSV profile of x, z pairs (m), in 3-D an ESRI ASCII grid (.asc) of heights z(x, y) "
+                  "(docs/user-guide.md, \"Beds from heights\")."),
                   &GeometryBlock::mesh_file));
+  s.push_back(lands(key("geometry[].bottom", VT::Real, "the lowest height less the kernel support", "m",
+                  "Heightmap: the shape's lowest height (it is what lies between `bottom` and the surface)."),
+                  &GeometryBlock::bottom));
   s.push_back(lands_at<GeometryBlock>(defaults_to(at_most(positive(key("geometry[].scale", VT::Real, "", "-",
                   "Mesh: factor from the file's units to metres (0.001 for a file in millimetres), applied first.")), 1e6), 1.0),
                   [](GeometryBlock& g) -> auto& { return g.mesh_transform.scale; }));
