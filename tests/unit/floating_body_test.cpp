@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "seiche/boundaries/floating_body.hpp"
 
@@ -28,16 +30,26 @@ ParticleSet<D> box_particles(int nx, int ny, int nz, double dp) {
   return ps;
 }
 
+// The body of group 1 in ps: of density `density`, or of mass `mass` when it is above 0.
+template <int D>
+FloatingBodies<D> body_of(const ParticleSet<D>& ps, double dp, double density, double mass, const Vec<D>& g,
+                          std::vector<std::string> fixed = {}) {
+  FloatingBodies<D> fb;
+  BodySpec s;
+  s.floating = true;
+  s.density = density;
+  s.mass = mass;
+  s.fixed = std::move(fixed);
+  fb.setup({1}, {s}, dp, g, ps);
+  return fb;
+}
+
 }  // namespace
 
 TEST(FloatingBody, MassAndInertiaOfABox) {
   const double dp = 0.01;
   auto ps = box_particles<3>(20, 10, 4, dp);  // 0.2 x 0.1 x 0.04 m
-  FloatingBodies<3> fb;
-  BodySpec s;
-  s.floating = true;
-  s.density = 500;
-  fb.setup({1}, {s}, dp, Vec<3>::zero(), ps);
+  const FloatingBodies<3> fb = body_of<3>(ps, dp, 500, 0, Vec<3>::zero());
   ASSERT_EQ(fb.size(), 1u);
   const BodyState& b = fb.body(0);
   const double M = 500 * 0.2 * 0.1 * 0.04;
@@ -57,11 +69,7 @@ TEST(FloatingBody, MassAndInertiaOfABox) {
 TEST(FloatingBody, FallsFreelyAndMovesRigidly) {
   const double dp = 0.02;
   auto ps = box_particles<2>(5, 3, 1, dp);
-  FloatingBodies<2> fb;
-  BodySpec s;
-  s.floating = true;
-  s.mass = 2.0;
-  fb.setup({1}, {s}, dp, Vec<2>{{0, real(-9.81)}}, ps);
+  FloatingBodies<2> fb = body_of<2>(ps, dp, 0, 2.0, Vec<2>{{0, real(-9.81)}});
   std::vector<Vec<2>> f(ps.size(), Vec<2>::zero());
   const double dt = 1e-3;
   const Vec<2> x0 = ps.pos[1];
@@ -81,11 +89,7 @@ TEST(FloatingBody, FallsFreelyAndMovesRigidly) {
 TEST(FloatingBody, TorqueSpinsItAndDistancesStay) {
   const double dp = 0.02;
   auto ps = box_particles<2>(6, 2, 1, dp);
-  FloatingBodies<2> fb;
-  BodySpec s;
-  s.floating = true;
-  s.mass = 1.0;
-  fb.setup({1}, {s}, dp, Vec<2>::zero(), ps);
+  FloatingBodies<2> fb = body_of<2>(ps, dp, 0, 1.0, Vec<2>::zero());
   const BodyState b0 = fb.body(0);
   // Equal and opposite forces on the two end particles of the bottom row: a couple, no net force.
   std::vector<Vec<2>> f(ps.size(), Vec<2>::zero());
@@ -113,12 +117,7 @@ TEST(FloatingBody, TorqueSpinsItAndDistancesStay) {
 TEST(FloatingBody, FixedDegreesOfFreedomAndState) {
   const double dp = 0.02;
   auto ps = box_particles<3>(3, 3, 3, dp);
-  FloatingBodies<3> fb;
-  BodySpec s;
-  s.floating = true;
-  s.density = 800;
-  s.fixed = {"x", "rotation"};
-  fb.setup({1}, {s}, dp, Vec<3>{{0, 0, real(-9.81)}}, ps);
+  FloatingBodies<3> fb = body_of<3>(ps, dp, 800, 0, Vec<3>{{0, 0, real(-9.81)}}, {"x", "rotation"});
   std::vector<Vec<3>> f(ps.size(), Vec<3>::zero());
   f[1] = Vec<3>{{real(5), real(1), real(0)}};  // a push along x and y off the centre
   fb.gather_forces(ps, f);
@@ -131,8 +130,7 @@ TEST(FloatingBody, FixedDegreesOfFreedomAndState) {
   // The state round-trips; a wrong count is refused.
   const std::vector<double> st = fb.state();
   EXPECT_EQ(st.size(), 22u);
-  FloatingBodies<3> other;
-  other.setup({1}, {s}, dp, Vec<3>{{0, 0, real(-9.81)}}, ps);
+  FloatingBodies<3> other = body_of<3>(ps, dp, 800, 0, Vec<3>{{0, 0, real(-9.81)}}, {"x", "rotation"});
   other.set_state(st);
   EXPECT_EQ(other.state(), st);
   EXPECT_THROW(other.set_state(std::vector<double>(21, 0.0)), std::runtime_error);

@@ -12,6 +12,7 @@
 #include "seiche/core/error.hpp"
 #include "seiche/geometry/lattice_fill.hpp"
 #include "seiche/io/case_reader.hpp"
+#include "tiny_case.hpp"
 
 using namespace seiche;
 namespace fs = std::filesystem;
@@ -102,17 +103,7 @@ TEST(HeightMap, RefusesBadFiles) {
 TEST(HeightMap, CaseReaderTakesABed) {
   const std::string path = write_file("bed2d.csv", "x,z\n-0.1,0.0\n0.6,0.2\n");
   const std::string dir = fs::path(path).parent_path().string();
-  const std::string text = R"([case]
-dimension = 2
-end_time = 0.1
-
-[fluid]
-density = 1000.0
-max_speed = 2.0
-
-[sph]
-dp = 0.05
-
+  const std::string text = test::kTinyHead + R"(
 [[geometry]]
 shape = "box"
 kind = "fluid"

@@ -6,15 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <Eigen/Dense>
-#include <Eigen/Geometry>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "seiche/core/eigen.hpp"
 
 namespace seiche {
 

@@ -1,15 +1,6 @@
 #include "seiche/boundaries/open_boundary.hpp"
 
-// GCC 12 reports Eigen's AVX-512 packet code as maybe-uninitialized: a known false positive of
-// Eigen with -march=native.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <Eigen/Dense>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "seiche/core/eigen.hpp"
 
 #include <algorithm>
 #include <array>

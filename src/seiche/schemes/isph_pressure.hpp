@@ -17,18 +17,8 @@
 
 #include <omp.h>
 
-// GCC 12 reports Eigen's AVX-512 packet code as maybe-uninitialized: a known false positive of
-// Eigen with -march=native.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <Eigen/IterativeLinearSolvers>
-#include <Eigen/SparseCore>
-#include <unsupported/Eigen/IterativeSolvers>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "seiche/core/eigen.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cassert>

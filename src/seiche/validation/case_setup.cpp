@@ -194,6 +194,17 @@ CaseSpec load_case(const std::filesystem::path& file, const std::vector<Override
   return read_case_text(case_text_with(file, overrides), file.string());
 }
 
+CaseSpec load_with_support_layers(const std::filesystem::path& file, const std::function<std::vector<Override>(int)>& boxes,
+                                  const std::vector<Override>& extra, int& layers) {
+  std::vector<Override> ov = boxes(3);
+  ov.insert(ov.end(), extra.begin(), extra.end());
+  const CaseSpec first = load_case(file, ov);
+  layers = std::max(3, static_cast<int>(std::ceil(kernel_support_factor(first.kernel) * first.h / first.dp - 1e-9)));
+  ov = boxes(layers);
+  ov.insert(ov.end(), extra.begin(), extra.end());
+  return load_case(file, ov);
+}
+
 std::string formulation_text(const CaseSpec& c) {
   auto kernel = [&] {
     switch (c.kernel) {

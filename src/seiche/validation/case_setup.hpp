@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -70,6 +71,13 @@ std::string level_parting_text(const std::string& gauge, double from_tstar, doub
 
 // The case, read and validated like any case file, with the overrides applied.
 CaseSpec load_case(const std::filesystem::path& file, const std::vector<Override>& overrides = {});
+
+// A case whose boxes depend on how many particle layers span the kernel support (walls, open
+// boundaries' buffers): loaded with boxes(3) and `extra`, then again with boxes(layers) and
+// `extra` for the layers its resolved kernel and smoothing length need (at least three), so that
+// no fluid particle sees a truncated wall. `layers` gets the count.
+CaseSpec load_with_support_layers(const std::filesystem::path& file, const std::function<std::vector<Override>(int)>& boxes,
+                                  const std::vector<Override>& extra, int& layers);
 
 // The formulation a case runs, in words, from its resolved settings (for the report).
 std::string formulation_text(const CaseSpec& c);

@@ -58,13 +58,9 @@ LevelResult run_level(const Context& ctx, const Flow& flow, int n, const std::ve
                       std::string* formulation = nullptr) {
   // Walls as thick as the kernel support (at least three layers), so that no fluid particle sees
   // a truncated wall whatever the kernel and smoothing length.
-  std::vector<Override> ov = channel_overrides(n, 3);
-  ov.insert(ov.end(), extra.begin(), extra.end());
-  const CaseSpec first = load_case(ctx.case_file(flow.file), ov);
-  const int layers = std::max(3, static_cast<int>(std::ceil(kernel_support_factor(first.kernel) * first.h / first.dp - 1e-9)));
-  ov = channel_overrides(n, layers);
-  ov.insert(ov.end(), extra.begin(), extra.end());
-  const CaseSpec spec = load_case(ctx.case_file(flow.file), ov);
+  int layers = 0;
+  const CaseSpec spec =
+      load_with_support_layers(ctx.case_file(flow.file), [n](int l) { return channel_overrides(n, l); }, extra, layers);
   if (formulation) *formulation = formulation_text(spec);
   Stopwatch sw;
   Simulation<2> sim(spec, run_options(ctx));

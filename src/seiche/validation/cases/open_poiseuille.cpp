@@ -43,13 +43,8 @@ struct LevelResult {
 };
 
 LevelResult run_level(const Context& ctx, int n, const std::vector<Override>& fm, std::string* formulation) {
-  std::vector<Override> ov = level_overrides(n, 3);
-  ov.insert(ov.end(), fm.begin(), fm.end());
-  const CaseSpec first = load_case(ctx.case_file(kFile), ov);
-  const int layers = std::max(3, static_cast<int>(std::ceil(kernel_support_factor(first.kernel) * first.h / first.dp - 1e-9)));
-  ov = level_overrides(n, layers);
-  ov.insert(ov.end(), fm.begin(), fm.end());
-  const CaseSpec spec = load_case(ctx.case_file(kFile), ov);
+  int layers = 0;
+  const CaseSpec spec = load_with_support_layers(ctx.case_file(kFile), [n](int l) { return level_overrides(n, l); }, fm, layers);
   if (formulation) *formulation = formulation_text(spec);
   Stopwatch sw;
   Simulation<2> sim(spec, run_options(ctx));
