@@ -3,12 +3,14 @@
 // gauge one wavelength from the paddle, after the ramp, has the period of the paddle and about the
 // height first-order theory gives its stroke; and it keeps that height after the time the end
 // wall's reflection would have come back (without the zone the gauge sees a partly standing
-// wave, up to 2.4 times as high).
+// wave, up to 2.4 times as high). The flap wave maker ("flap_wave", a rotation about the hinge)
+// of cases/flap_flume_2d.toml makes the same wave, up to the time the reflection would return.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "../common/sanitizers.hpp"
@@ -19,11 +21,12 @@
 using namespace seiche;
 using namespace seiche::test;
 
-TEST(WaveFlume, PistonMakesTheTargetWaveAndTheZoneTakesItOut) {
-  // 14 s of flume, 24 s in the release build, five minutes under the sanitizers: there the wave
-  // maker's and the damping zone's code runs in the WaveTheory unit tests instead.
-  if (SEICHE_UNDER_SANITIZER) GTEST_SKIP() << "a long run; its code is under the sanitizers in WaveTheory.*";
-  const CaseSpec c = edited_case(source("cases/wave_flume_2d.toml"), {{"dp = 0.02 ", "dp = 0.04 "}});
+namespace {
+
+// The flume of `file` at h/dp = 10 to `end` s: the gauge at x = 2.6 m against H = 0.04 m and
+// T = 1.5 s before the reflection could return (t < 8.5 s), and after 10 s when end > 10.
+void regular_wave_at_the_gauge(const std::string& file, double end) {
+  const CaseSpec c = edited_case(source(file), {{"dp = 0.02 ", "dp = 0.04 "}});
   RunOptions opt;
   opt.log = nullptr;
   opt.write_outputs = false;
@@ -32,7 +35,7 @@ TEST(WaveFlume, PistonMakesTheTargetWaveAndTheZoneTakesItOut) {
   const double H = 0.04, T = 1.5, depth = 0.4;
   const Vec<2> gauge{real(2.6), real(0.2)}, up{real(0), real(1)};
   std::vector<double> t, eta;
-  for (double next = 5.0; next <= 14.0; next += 0.02) {
+  for (double next = 5.0; next <= end; next += 0.02) {
     while (sim.state().time < next) sim.step();
     const double level = with_kernel<2>(c.kernel, static_cast<real>(c.h), [&](const auto& kern) {
       return probe_level(sim.cells(), sim.particles(), kern, gauge, up, static_cast<real>(c.dp), 0.0);
@@ -61,11 +64,39 @@ TEST(WaveFlume, PistonMakesTheTargetWaveAndTheZoneTakesItOut) {
       ups.push_back(t[i] + (t[i + 1] - t[i]) * (mean - eta[i]) / (eta[i + 1] - eta[i]));
   ASSERT_GE(ups.size(), 2u) << "no wave at the gauge";
   const double period = (ups.back() - ups.front()) / static_cast<double>(ups.size() - 1);
+  // The mean level over whole periods, from the first up-crossing to the last (over the window's
+  // fraction of a period it would carry part of the wave's own swing).
+  double whole = 0, samples = 0;
+  for (std::size_t i = 0; i < early; ++i)
+    if (t[i] >= ups.front() && t[i] < ups.back()) {
+      whole += eta[i];
+      samples += 1;
+    }
+  whole /= samples;
   const double height = hi - lo, late = hi_late - lo_late;
   std::printf("gauge at x = 2.6 m, t = 5 .. 8.5 s: period %.4f s (paddle %.2f s), height %.4f m (target %.3f m), "
-              "mean level %.4f m above still water; t = 10 .. 14 s: height %.4f m\n", period, T, height, H, mean, late);
+              "mean level over whole periods %.4f m above still water\n", period, T, height, H, whole);
   EXPECT_NEAR(period, T, 0.02 * T);
   EXPECT_NEAR(height, H, 0.15 * H);
-  EXPECT_LT(std::abs(mean), 0.1 * H);
-  EXPECT_NEAR(late, H, 0.15 * H) << "the damping zone takes the wave out";
+  EXPECT_LT(std::abs(whole), 0.1 * H);
+  if (end > 10) {
+    std::printf("t = 10 .. %.0f s: height %.4f m\n", end, late);
+    EXPECT_NEAR(late, H, 0.15 * H) << "the damping zone takes the wave out";
+  }
+}
+
+}  // namespace
+
+TEST(WaveFlume, PistonMakesTheTargetWaveAndTheZoneTakesItOut) {
+  // 14 s of flume, 24 s in the release build, five minutes under the sanitizers: there the wave
+  // maker's and the damping zone's code runs in the WaveTheory unit tests instead.
+  if (SEICHE_UNDER_SANITIZER) GTEST_SKIP() << "a long run; its code is under the sanitizers in WaveTheory.*";
+  regular_wave_at_the_gauge("cases/wave_flume_2d.toml", 14.0);
+}
+
+TEST(WaveFlume, FlapMakesTheTargetWave) {
+  // 8.5 s of flume, about 15 s in the release build; under the sanitizers the rotation's code runs
+  // in the Motion unit tests instead.
+  if (SEICHE_UNDER_SANITIZER) GTEST_SKIP() << "a long run; its code is under the sanitizers in WaveTheory.*";
+  regular_wave_at_the_gauge("cases/flap_flume_2d.toml", 8.5);
 }

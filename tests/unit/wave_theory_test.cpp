@@ -8,6 +8,7 @@
 
 #include "seiche/boundaries/damping_zone.hpp"
 #include "seiche/boundaries/motion.hpp"
+#include "seiche/boundaries/wall_motion.hpp"
 #include "seiche/boundaries/wave_theory.hpp"
 #include "seiche/io/case_reader.hpp"
 #include "tiny_case.hpp"
@@ -125,4 +126,74 @@ TEST(WaveTheory, CaseReaderTakesDampingZones) {
   EXPECT_DOUBLE_EQ(c.damping[0].max[0], 0.5);
   EXPECT_THROW(read_case_text(test::kTinyCase + "\n[[damping]]\nmin = [0.5, 0.0]\nmax = [0.3, 0.6]\n", "f.toml"), InputError);
   EXPECT_THROW(read_case_text(test::kTinyCase + "\n[[damping]]\nmin = [0.3, 0.0]\n", "f.toml"), InputError) << "max is required";
+}
+
+TEST(WaveTheory, HingedFlapTransferFunction) {
+  for (double kh : {0.3, 1.0, 2.5}) {
+    SCOPED_TRACE(kh);
+    EXPECT_NEAR(hinged_flap_height_over_stroke(kh, 0.0), flap_height_over_stroke(kh), 1e-12);  // hinged at the bed
+    // Biesel's integral by the midpoint rule: 4 sinh kh / (sinh 2kh + 2kh) k int f(z) cosh k(z + h) dz.
+    const double h = 1.0, k = kh / h, d = 0.3;
+    double integral = 0;
+    const int n = 200000;
+    for (int i = 0; i < n; ++i) {
+      const double u = (i + 0.5) * h / n;  // z + h
+      const double f = u > d ? (u - d) / (h - d) : 0.0;
+      integral += f * std::cosh(k * u) * h / n;
+    }
+    const double expected = 4 * std::sinh(kh) / (std::sinh(2 * kh) + 2 * kh) * k * integral;
+    EXPECT_NEAR(hinged_flap_height_over_stroke(kh, k * d), expected, 1e-8);
+    EXPECT_LT(hinged_flap_height_over_stroke(kh, k * d), flap_height_over_stroke(kh));  // a raised hinge makes less wave
+  }
+}
+
+TEST(WaveTheory, RotationAboutAHingeMovesWallsRigidly) {
+  // A flap of two wall particles turning about z through (1, 0) by theta(t) = 0.2 sin(2 pi t).
+  Motion<2> m;
+  m.s.kind = MotionKind::Rotation;
+  m.s.center[0] = 1.0;
+  m.s.angle = 0.2;
+  m.s.frequency = 1.0;
+  ParticleSet<2> ps;
+  ps.push_back(Vec<2>{{real(1), real(0.5)}}, Vec<2>::zero(), 1000, 0, 1, Kind::Wall, 0);
+  ps.push_back(Vec<2>{{real(1), real(1.0)}}, Vec<2>::zero(), 1000, 0, 1, Kind::Wall, 0);
+  ps.push_back(Vec<2>{{real(2), real(1.0)}}, Vec<2>::zero(), 1000, 0, 1, Kind::Fluid, 0);
+  const double t = 0.1, theta = 0.2 * std::sin(2 * pi * t), rate = 0.2 * 2 * pi * std::cos(2 * pi * t);
+  EXPECT_NEAR(m.angle(t), theta, 1e-12);
+  EXPECT_NEAR(m.angular_velocity(t), rate, 1e-12);
+  EXPECT_NEAR(m.angular_acceleration(t), -0.2 * 4 * pi * pi * std::sin(2 * pi * t), 1e-9);
+  for (int k = 0; k < 10; ++k) move_wall_blocks<2>({m}, ps, 0.01 * k, 0.01 * (k + 1));
+  // Counter-clockwise about z: the point 1 m above the hinge moves to -x.
+  EXPECT_NEAR(ps.pos[1][0], 1 - std::sin(theta), 1e-6);
+  EXPECT_NEAR(ps.pos[1][1], std::cos(theta), 1e-6);
+  EXPECT_NEAR(ps.pos[0][0], 1 - 0.5 * std::sin(theta), 1e-6);
+  EXPECT_NEAR(ps.vel[1][0], -rate * std::cos(theta), 1e-5);  // w z x r
+  EXPECT_NEAR(ps.vel[1][1], -rate * std::sin(theta), 1e-5);
+  EXPECT_EQ(ps.pos[2][0], 2);  // fluid is not the block's
+}
+
+TEST(WaveTheory, CaseReaderSetsTheFlapAngle) {
+  const std::string flap = R"(
+[[geometry]]
+shape = "box"
+kind = "wall"
+min = [-0.2, 0.0]
+max = [-0.1, 0.6]
+motion = { type = "flap_wave", center = [-0.1, 0.0], wave_height = 0.04, period = 1.5, water_depth = 0.4, hinge_height = 0.1 }
+)";
+  const CaseSpec c = read_case_text(test::kTinyCase + flap, "flume.toml");
+  const MotionSpec& s = c.geometry[1].motion;
+  EXPECT_EQ(s.kind, MotionKind::FlapWave);
+  const double k = wave_number(2 * pi / 1.5, 0.4, 9.81);
+  const double stroke = 0.04 / hinged_flap_height_over_stroke(k * 0.4, k * 0.1);
+  EXPECT_NEAR(s.angle, std::atan(0.5 * stroke / 0.3), 1e-12);
+  EXPECT_DOUBLE_EQ(s.center[0], -0.1);
+  std::string bad = test::kTinyCase + flap;
+  bad.replace(bad.find("hinge_height = 0.1"), 18, "hinge_height = 0.5");
+  try {
+    read_case_text(bad, "flume.toml");
+    ADD_FAILURE() << "a hinge above the water was accepted";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("below the still-water level"), std::string::npos) << err.what();
+  }
 }

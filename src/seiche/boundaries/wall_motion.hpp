@@ -3,12 +3,44 @@
 // moves them from t0 to t1 and sets their velocity at t1. Shared by the schemes.
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "seiche/boundaries/motion.hpp"
 #include "seiche/particles/particle_set.hpp"
 
 namespace seiche {
+
+// A rotation by `angle` about the axis through `center` (Rodrigues' formula, in double), and the
+// velocity w axis x (x - center) of the turned point.
+struct RigidTurn {
+  bool on = false;
+  double c[3] = {}, R[3][3] = {}, w[3] = {};
+  RigidTurn() = default;
+  RigidTurn(const double center[3], const double axis[3], double angle, double rate) : on(true) {
+    double k[3], len = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+    for (int d = 0; d < 3; ++d) {
+      c[d] = center[d];
+      k[d] = axis[d] / len;
+      w[d] = rate * k[d];
+    }
+    const double cs = std::cos(angle), sn = std::sin(angle), t = 1 - cs;
+    R[0][0] = cs + k[0] * k[0] * t, R[0][1] = k[0] * k[1] * t - k[2] * sn, R[0][2] = k[0] * k[2] * t + k[1] * sn;
+    R[1][0] = k[1] * k[0] * t + k[2] * sn, R[1][1] = cs + k[1] * k[1] * t, R[1][2] = k[1] * k[2] * t - k[0] * sn;
+    R[2][0] = k[2] * k[0] * t - k[1] * sn, R[2][1] = k[2] * k[1] * t + k[0] * sn, R[2][2] = cs + k[2] * k[2] * t;
+  }
+  template <int D>
+  void apply(Vec<D>& x, Vec<D>& u) const {
+    double r[3] = {0, 0, 0}, q[3];
+    for (int d = 0; d < D; ++d) r[d] = double(x[d]) - c[d];
+    for (int a = 0; a < 3; ++a) q[a] = R[a][0] * r[0] + R[a][1] * r[1] + R[a][2] * r[2];
+    const double v[3] = {w[1] * q[2] - w[2] * q[1], w[2] * q[0] - w[0] * q[2], w[0] * q[1] - w[1] * q[0]};
+    for (int d = 0; d < D; ++d) {
+      x[d] = static_cast<real>(c[d] + q[d]);
+      u[d] = static_cast<real>(v[d]);
+    }
+  }
+};
 
 template <int D>
 bool any_moving(const std::vector<Motion<D>>& motions) {
@@ -20,16 +52,24 @@ void move_wall_blocks(const std::vector<Motion<D>>& motions, ParticleSet<D>& ps,
   if (!any_moving(motions)) return;
   std::vector<Vec<D>> shift(motions.size()), vel(motions.size());
   std::vector<char> moving(motions.size());
+  std::vector<RigidTurn> turn(motions.size());
   for (std::size_t g = 0; g < motions.size(); ++g) {
     moving[g] = motions[g].moving();
     shift[g] = (motions[g].displacement(t1) - motions[g].displacement(t0)).template cast<real>();
     vel[g] = motions[g].velocity(t1).template cast<real>();
+    if (motions[g].rotates())
+      turn[g] = RigidTurn(motions[g].s.center, motions[g].s.axis, motions[g].angle(t1) - motions[g].angle(t0),
+                          motions[g].angular_velocity(t1));
   }
   const std::size_t n = ps.size();
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)
   for (std::size_t i = 0; i < n; ++i) {
     const auto g = ps.group[i];
     if (!ps.is_wall(i) || !moving[g]) continue;
+    if (turn[g].on) {
+      turn[g].apply(ps.pos[i], ps.vel[i]);
+      continue;
+    }
     ps.pos[i] += shift[g];
     ps.vel[i] = vel[g];
   }

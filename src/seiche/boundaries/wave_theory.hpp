@@ -39,4 +39,13 @@ inline double flap_height_over_stroke(double kh) {
   return 4 * std::sinh(kh) * (kh * std::sinh(kh) - std::cosh(kh) + 1) / (kh * (std::sinh(2 * kh) + 2 * kh));
 }
 
+// A flap hinged a height d above the bed (kd = k d < kh), its stroke S at the still-water level:
+// Biesel's H/S = 4 sinh kh / (sinh 2kh + 2kh) k int f(z) cosh k(z + h) dz with the paddle's
+// displacement f(z) = (z + h - d)/(h - d) above the hinge and 0 below it, which gives
+// H/S = 4 sinh kh [sinh kh - (cosh kh - cosh kd) / (kh - kd)] / (sinh 2kh + 2kh);
+// kd = 0 is the bed-hinged flap above, kd -> kh no paddle at all.
+inline double hinged_flap_height_over_stroke(double kh, double kd) {
+  return 4 * std::sinh(kh) * (std::sinh(kh) - (std::cosh(kh) - std::cosh(kd)) / (kh - kd)) / (std::sinh(2 * kh) + 2 * kh);
+}
+
 }  // namespace seiche

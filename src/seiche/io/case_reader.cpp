@@ -544,6 +544,56 @@ void read_piston_wave(Reader& r, const CaseSpec& c, std::size_t i, GeometryBlock
   r.derived(m + "stroke", fmt::format("{:.6g}", stroke));
 }
 
+// A rotation about an axis through a point (rotation, flap_wave): the point, and in 3-D the axis.
+void read_rotation_axis(Reader& r, const CaseSpec& c, const std::string& m, MotionSpec& s) {
+  copy3(r.reals(m + "center"), s.center);
+  if (c.dim == 3) {
+    copy3(r.reals(m + "axis"), s.axis);
+    const double len = std::sqrt(s.axis[0] * s.axis[0] + s.axis[1] * s.axis[1] + s.axis[2] * s.axis[2]);
+    if (!(len > 0)) r.fail(m + "axis", "must not be zero");
+  } else if (r.has(m + "axis")) {
+    r.fail(m + "axis", "a 2-D block turns about z: give no axis");
+  }
+  if (c.scheme == SchemeKind::Isph)
+    r.fail(m + "type", "rotating walls take sph.scheme = \"wcsph\" or \"riemann\" (ISPH's wall pressure takes a block's "
+                       "translation only)");
+}
+
+// A flap wave maker: the rotation about the hinge whose stroke S at the still-water level makes
+// the target wave, S from the hinged flap's transfer function (boundaries/wave_theory.hpp), the
+// angle's amplitude atan(S / 2 / (h - d)).
+void read_flap_wave(Reader& r, const CaseSpec& c, std::size_t i, GeometryBlock& g) {
+  const std::string m = fmt::format("geometry[{}].motion.", i);
+  MotionSpec& s = g.motion;
+  read_rotation_axis(r, c, m, s);
+  r.need(m + "wave_height", g);
+  r.need(m + "period", g);
+  r.need(m + "water_depth", g);
+  r.read(m + "hinge_height", g);
+  r.read(m + "ramp", g, 2 * s.period);
+  if (!(s.hinge_height < s.water_depth)) r.fail(m + "hinge_height", "must lie below the still-water level (less than water_depth)");
+  double g_abs = 0;
+  for (int d = 0; d < c.dim; ++d) g_abs += c.gravity[d] * c.gravity[d];
+  g_abs = std::sqrt(g_abs);
+  if (!(g_abs > 0)) r.fail(m + "type", "a wave maker needs gravity (physics.gravity): water waves are gravity waves");
+  const double omega = 2 * std::numbers::pi / s.period;
+  const double k = wave_number(omega, s.water_depth, g_abs), kh = k * s.water_depth;
+  const double L = 2 * std::numbers::pi / k;
+  const double limit = 0.142 * std::tanh(kh) * L;
+  if (s.wave_height > limit)
+    r.fail(m + "wave_height", fmt::format("{:g} m breaks: the steepest wave of period {:g} s in {:g} m of water "
+                                          "(L = {:.4g} m) is H = 0.142 tanh(kh) L = {:.4g} m (Miche 1944)",
+                                          s.wave_height, s.period, s.water_depth, L, limit));
+  const double stroke = s.wave_height / hinged_flap_height_over_stroke(kh, k * s.hinge_height);
+  s.angle = std::atan(0.5 * stroke / (s.water_depth - s.hinge_height));
+  s.frequency = 1 / s.period;
+  s.phase = 0;
+  r.derived(m + "wavelength", fmt::format("{:.6g}", L));
+  r.derived(m + "kh", fmt::format("{:.6g}", kh));
+  r.derived(m + "stroke", fmt::format("{:.6g}", stroke));
+  r.derived(m + "angle_amplitude", fmt::format("{:.6g} degrees", s.angle * 180 / std::numbers::pi));
+}
+
 void read_geometry(Reader& r, CaseSpec& c) {
   const std::size_t n = r.table_count("geometry");
   if (n == 0) r.fail("geometry", "the case has no [[geometry]] blocks: add at least one fluid block");
@@ -696,11 +746,22 @@ void read_geometry(Reader& r, CaseSpec& c) {
         r.read(m + "phase", g);
       }
       if (type == "piston_wave") read_piston_wave(r, c, i, g);
+      if (type == "rotation") {
+        read_rotation_axis(r, c, m, g.motion);
+        r.need(m + "angle", g);
+        g.motion.angle *= std::numbers::pi / 180;
+        r.need(m + "frequency", g);
+        r.read(m + "phase", g);
+      }
+      if (type == "flap_wave") read_flap_wave(r, c, i, g);
       if (type != "none") r.read(m + "start", g);
       const std::set<std::string> keys_of_type =
           (type == "linear" || type == "sliding") ? std::set<std::string>{"type", "velocity", "start"}
           : type == "sinusoidal"  ? std::set<std::string>{"type", "amplitude", "frequency", "phase", "start"}
           : type == "piston_wave" ? std::set<std::string>{"type", "wave_height", "period", "water_depth", "ramp", "start"}
+          : type == "rotation"    ? std::set<std::string>{"type", "center", "axis", "angle", "frequency", "phase", "start"}
+          : type == "flap_wave"   ? std::set<std::string>{"type", "center", "axis", "wave_height", "period", "water_depth",
+                                                          "hinge_height", "ramp", "start"}
                                   : std::set<std::string>{"type"};
       if (const toml::node* mt = r.node(p + "motion"); mt && mt->is_table())
         for (auto&& [k, v] : *mt->as_table())

@@ -485,8 +485,20 @@ std::vector<KeySpec> make_schema() {
                           "(d(t) = A [sin(2 pi f (t - t0) + phase) - sin(phase)]), `sliding` (the wall stays in place but "
                           "its surface moves at `velocity`: a driven lid, a belt) or `piston_wave` (a piston wave maker: "
                           "the block moves along x with the stroke that makes a regular wave of `wave_height` and "
-                          "`period` in `water_depth`, by first-order theory, its amplitude ramped up over `ramp`)."),
-                      {"none", "linear", "sinusoidal", "sliding", "piston_wave"}), std::string("none")), {MotionKind::None, MotionKind::Linear, MotionKind::Sinusoidal, MotionKind::Sliding, MotionKind::PistonWave}, [](GeometryBlock& t) -> auto& { return t.motion.kind; }));
+                          "`period` in `water_depth`, by first-order theory, its amplitude ramped up over `ramp`), `rotation` "
+                          "(theta(t) = angle [sin(2 pi f (t - t0) + phase) - sin(phase)] about `axis` through `center`) or "
+                          "`flap_wave` (a flap wave maker hinged at `center`, `hinge_height` above the bed: the rotation "
+                          "whose stroke at the still-water level makes the regular wave, by first-order theory)."),
+                      {"none", "linear", "sinusoidal", "sliding", "piston_wave", "rotation", "flap_wave"}), std::string("none")), {MotionKind::None, MotionKind::Linear, MotionKind::Sinusoidal, MotionKind::Sliding, MotionKind::PistonWave, MotionKind::Rotation, MotionKind::FlapWave}, [](GeometryBlock& t) -> auto& { return t.motion.kind; }));
+  s.push_back(per_dim(key("geometry[].motion.center", VT::RealArray, "", "m", "Rotation and flap wave: a point of the axis (the hinge).")));
+  s.push_back(per_dim(key("geometry[].motion.axis", VT::RealArray, "[0, 0, 1] (2-D: z)", "-",
+                  "Rotation and flap wave, 3-D: the axis' direction (right-handed: a positive angle turns counter-clockwise "
+                  "seen from its tip).")));
+  s.push_back(lands_at<GeometryBlock>(range(key("geometry[].motion.angle", VT::Real, "", "degrees",
+                  "Rotation: amplitude of theta(t)."), -360, 360), [](GeometryBlock& t) -> auto& { return t.motion.angle; }));
+  s.push_back(lands_at<GeometryBlock>(defaults_to(at_most(nonnegative(key("geometry[].motion.hinge_height", VT::Real, "", "m",
+                  "Flap wave: the hinge's height above the bed (0: hinged at the bed).")), 1e4), 0.0),
+                  [](GeometryBlock& t) -> auto& { return t.motion.hinge_height; }));
   s.push_back(per_dim(key("geometry[].motion.velocity", VT::RealArray, "zero", "m/s", "Linear and sliding motion: velocity.")));
   s.push_back(per_dim(key("geometry[].motion.amplitude", VT::RealArray, "zero", "m", "Sinusoidal motion: amplitude vector A.")));
   s.push_back(lands_at<GeometryBlock>(at_most(positive(key("geometry[].motion.frequency", VT::Real, "", "Hz", "Sinusoidal motion: frequency f.")), 1e6), [](GeometryBlock& t) -> auto& { return t.motion.frequency; }));

@@ -127,8 +127,8 @@ struct StageView {
 template <int D, class K>
 void adami_wall_pass(const CellList<D>& cells, ParticleSet<D>& ps, PairStage<D>& st, const K& kern,
                      real support2, const std::vector<Material>& materials, const Vec<D>& gravity,
-                     const std::vector<Vec<D>>& group_accel, GhostVelocity ghost_kind, real dp,
-                     std::vector<NeighborBuffer<D>>& buffers) {
+                     const std::vector<Vec<D>>& group_accel, const Vec<D>* particle_accel, GhostVelocity ghost_kind,
+                     real dp, std::vector<NeighborBuffer<D>>& buffers) {
   const StageView<D> view(st);
   for_each_particle(cells, [&](std::uint32_t w, const NeighborRange<D>* R, int nr) {
     const StageView<D> v = view;
@@ -176,7 +176,8 @@ void adami_wall_pass(const CellList<D>& cells, ParticleSet<D>& ps, PairStage<D>&
       s.u_w[2] = su2;
       s.r_w[2] = sx2;
     }
-    const real pw = s.pressure(gravity - group_accel[ps.group[w]]);
+    // The wall's acceleration: its block's, or its own where a block rotates.
+    const real pw = s.pressure(gravity - (particle_accel ? particle_accel[w] : group_accel[ps.group[w]]));
     ps.p[w] = pw;
     ps.rho[w] = materials[ps.material[w]].eos().density(pw);  // the wall's own material's state equation
     real depth = 0;
@@ -683,8 +684,26 @@ TimeStepLimits Wcsph<D>::evaluate(const CellList<D>& cells, ParticleSet<D>& ps, 
       if (bodies_)  // a floating body's: its acceleration at the last advance
         for (std::size_t b = 0; b < bodies_->size(); ++b)
           for (int d = 0; d < D; ++d) group_accel_[bodies_->body(b).group][d] = static_cast<real>(bodies_->body(b).accel[d]);
-      adami_wall_pass(cells, ps, stage_, kern, support2, mats, s_.gravity, group_accel_, s_.ghost_velocity,
-                      s_.dp, buffers_);
+      const bool turning = std::any_of(motions_.begin(), motions_.end(), [](const Motion<D>& m) { return m.rotates(); });
+      if (turning) {  // each wall particle of a rotating block: alpha k x r + w k x (w k x r), r from the axis' point
+        wall_accel_.resize(n);
+        Exec::for_each_index(n, parallel_min_particles, [&](std::size_t i) {
+          const std::uint16_t g = ps.group[i];
+          wall_accel_[i] = g < group_accel_.size() ? group_accel_[g] : Vec<D>::zero();
+          if (ps.kind[i] != kWall || g >= motions_.size() || !motions_[g].rotates()) return;
+          const MotionSpec& m = motions_[g].s;
+          const double alpha = motions_[g].angular_acceleration(t), w = motions_[g].angular_velocity(t);
+          double r[3] = {0, 0, 0}, k[3];
+          const double len = std::sqrt(m.axis[0] * m.axis[0] + m.axis[1] * m.axis[1] + m.axis[2] * m.axis[2]);
+          for (int d = 0; d < 3; ++d) k[d] = m.axis[d] / len;
+          for (int d = 0; d < D; ++d) r[d] = double(ps.pos[i][d]) - m.center[d];
+          const double kr = k[0] * r[0] + k[1] * r[1] + k[2] * r[2];
+          const double kxr[3] = {k[1] * r[2] - k[2] * r[1], k[2] * r[0] - k[0] * r[2], k[0] * r[1] - k[1] * r[0]};
+          for (int d = 0; d < D; ++d) wall_accel_[i][d] = static_cast<real>(alpha * kxr[d] - w * w * (r[d] - kr * k[d]));
+        });
+      }
+      adami_wall_pass(cells, ps, stage_, kern, support2, mats, s_.gravity, group_accel_, turning ? wall_accel_.data() : nullptr,
+                      s_.ghost_velocity, s_.dp, buffers_);
       halo(HaloPoint::WallState);
     }
     ScopedTimer timer(slot(&StageTimes::pairs));

@@ -147,6 +147,7 @@ class Wcsph {
   const OpenBoundaries<D>* open_ = nullptr;
   FloatingBodies<D>* bodies_ = nullptr;
   mutable std::vector<Vec<D>> body_force_;  // per particle: the fluid's force on a body particle
+  mutable std::vector<Vec<D>> wall_accel_;  // per particle: a rotating wall's acceleration (Adami walls)
   mutable PairStage<D> stage_;  // reused between evaluations: no allocation per step
   mutable std::vector<NeighborBuffer<D>> buffers_;  // one per thread
   mutable std::vector<Vec<D>> group_accel_;         // acceleration of each block's walls
