@@ -74,10 +74,11 @@ std::shared_ptr<const HeightMap> HeightMap::load(const std::string& path, int di
       std::stringstream ss(t);
       if (!std::getline(ss, a, ',') || !std::getline(ss, b, ',')) throw bad("expected two columns x, z separated by a comma");
       char* end = nullptr;
-      const double x = std::strtod(trimmed(a).c_str(), &end);
-      if (end == trimmed(a).c_str()) {
+      const std::string at = trimmed(a);
+      const double x = std::strtod(at.c_str(), &end);
+      if (end == at.c_str()) {
         if (pts.empty()) continue;  // the header
-        throw bad(fmt::format("'{}' is not a number", trimmed(a)));
+        throw bad(fmt::format("'{}' is not a number", at));
       }
       const std::string bt = trimmed(b);
       const double z = std::strtod(bt.c_str(), &end);
