@@ -52,9 +52,9 @@ Track float_box(const CaseSpec& c, double from, double to) {
 }  // namespace
 
 TEST(FloatingBody, BoxFloatsAtHalfItsHeight) {
-  // 3 s of flow, 8 s in the release build: under the sanitizers the body's code runs in the test
-  // below (1 s) and in the unit tests.
-  if (SEICHE_UNDER_SANITIZER) GTEST_SKIP() << "a long run; its code is under the sanitizers in FloatingBody.Held*";
+  // 3 s of flow, 8 s in the release build: under the sanitizers the body's code runs in the unit
+  // tests and in Restart.SameStateAsUninterruptedFloatingBody.
+  if (SEICHE_UNDER_SANITIZER) GTEST_SKIP() << "a long run; its code is under the sanitizers in the unit and restart tests";
   const CaseSpec c = edited_case(source("cases/floating_box_2d.toml"), {{"\ndp = 0.01\n", "\ndp = 0.02\n"}});
   ASSERT_DOUBLE_EQ(c.dp, 0.02);
   const Track t = float_box(c, 2.0, 3.0);
@@ -67,6 +67,9 @@ TEST(FloatingBody, BoxFloatsAtHalfItsHeight) {
 }
 
 TEST(FloatingBody, HeldAgainstSwayAndRotation) {
+  // 3 s in the release build, 40 s under the sanitizers: there the mechanics run in the unit tests
+  // and the body's force pass in Restart.SameStateAsUninterruptedFloatingBody.
+  if (SEICHE_UNDER_SANITIZER) GTEST_SKIP() << "a long run; its code is under the sanitizers in the unit and restart tests";
   const CaseSpec c = edited_case(source("cases/floating_box_2d.toml"),
                                  {{"\ndp = 0.01\n", "\ndp = 0.02\n"},
                                   {"body = { density = 500.0 }", "body = { density = 500.0, fixed = [\"x\", \"rotation\"] }"}});

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "../common/sanitizers.hpp"
 #include "physics_util.hpp"
 #include "seiche/run/simulation.hpp"
 
@@ -81,6 +82,9 @@ TEST(OpenBoundaryRun, PoiseuilleBetweenInletAndOutletRiemann) {
 }
 
 TEST(OpenBoundaryRun, DuctInThreeDimensions) {
+  // 2 s in the release build, a minute under the sanitizers, where the 2-D runs above cover the
+  // same code.
+  if (SEICHE_UNDER_SANITIZER) GTEST_SKIP() << "a long run; its code is under the sanitizers in the 2-D runs";
   // A square duct L = 1 mm wide, 1.5 mm long, L/dp = 6, the inlet prescribing the product of two
   // parabolas (not the duct's exact profile: the check is that fluid enters and leaves, the mass
   // balances and the flow stays near what the inlet gives).

@@ -97,6 +97,10 @@ TEST(CaseParse, NonPhysicalValues) {
   EXPECT_EQ(error_of(replace(kValid, "end_time = 0.5", "end_time = -1.0")).place().key, "case.end_time");
   EXPECT_EQ(error_of(replace(kValid, "max = [0.5, 0.5]", "max = [-0.5, 0.5]")).place().key, "geometry[0].max");
   EXPECT_EQ(error_of(replace(kValid, "dimension = 2", "dimension = 4")).place().key, "case.dimension");
+  // An integer no double holds exactly (2^63 - 1) is a number like any other, judged by the bounds
+  // (the fuzzer found it escaping as std::bad_optional_access).
+  EXPECT_EQ(error_of(replace(kValid, "dp = 0.05", "dp = 9223372036854775807")).place().key, "sph.dp");
+  EXPECT_EQ(error_of(replace(kValid, "max = [0.5, 0.5]", "max = [9223372036854775807, 0.5]")).place().key, "geometry[0].max[0]");
 }
 
 TEST(CaseParse, NoFluidParticles) {

@@ -64,6 +64,13 @@ std::string suggestion(const std::string& spec_path) {
   return best_d <= limit ? best : std::string();
 }
 
+// A number node's value (toml++'s value<double>() gives none for an integer a double cannot hold
+// exactly, such as 2^63 - 1: such a value is rounded here, and the bounds then judge it).
+double number_value(const toml::node& n) {
+  if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
+  return n.as_floating_point()->get();
+}
+
 // A value quoted in a message, cut to a readable length (an expression may be megabytes long).
 std::string excerpt(const std::string& v, std::size_t most = 80) {
   if (v.size() <= most) return v;
@@ -169,7 +176,7 @@ class Reader {
     const toml::node* n = node(path);
     if (!n) return std::nullopt;
     if (!n->is_number()) fail(path, fmt::format("expected a number, got {}", toml_type_name(*n)));
-    const double v = n->value<double>().value();
+    const double v = number_value(*n);
     check_bounds(path, v);
     record(path, fmt::format("{}", v), "file");
     return v;
@@ -248,7 +255,7 @@ class Reader {
     std::vector<double> v;
     for (const auto& e : *a) {
       if (!e.is_number()) fail(path, fmt::format("expected an array of numbers, found {} in it", toml_type_name(e)));
-      v.push_back(e.value<double>().value());
+      v.push_back(number_value(e));
       check_bounds(fmt::format("{}[{}]", path, v.size() - 1), k, v.back());
     }
     std::string txt;
@@ -277,7 +284,7 @@ class Reader {
   };
   FieldValue field_value(const std::string& path, const toml::node& e) const {
     if (e.is_number()) {
-      const double v = e.value<double>().value();
+      const double v = number_value(e);
       if (!std::isfinite(v)) fail(path, "expected a finite number");
       if (std::fabs(v) > kLargestValue)
         fail(path, fmt::format("{} is beyond what a run can carry (at most {:g} in size)", v, kLargestValue));
