@@ -518,37 +518,55 @@ int material_index(Reader& r, const CaseSpec& c, const std::string& path, const 
   r.fail(path, fmt::format("\"{}\" is not a material of this case; its materials are {}", excerpt(name), material_names(c)));
 }
 
-// A piston wave maker: the paddle's sinusoidal stroke along x from the target wave by Biesel's
-// transfer function (boundaries/wave_theory.hpp), its ramp, and the limits that make no wave.
-void read_piston_wave(Reader& r, const CaseSpec& c, std::size_t i, GeometryBlock& g) {
-  const std::string m = fmt::format("geometry[{}].motion.", i);
+// The regular wave a wave maker is to make (wave_height, period, water_depth, ramp): its wave
+// number from the dispersion relation under the case's gravity, refused when it would break
+// (Miche 1944).
+struct TargetWave {
+  double k = 0, kh = 0, L = 0;
+};
+TargetWave read_target_wave(Reader& r, const CaseSpec& c, GeometryBlock& g, const std::string& m) {
   r.need(m + "wave_height", g);
   r.need(m + "period", g);
   r.need(m + "water_depth", g);
-  MotionSpec& s = g.motion;
+  const MotionSpec& s = g.motion;
   r.read(m + "ramp", g, 2 * s.period);
   double g_abs = 0;
   for (int d = 0; d < c.dim; ++d) g_abs += c.gravity[d] * c.gravity[d];
   g_abs = std::sqrt(g_abs);
   if (!(g_abs > 0)) r.fail(m + "type", "a wave maker needs gravity (physics.gravity): water waves are gravity waves");
-  if (std::abs(c.gravity[0]) > 1e-12 * g_abs)
-    r.fail(m + "type", "the piston moves along x: gravity must have no x component");
-  const double omega = 2 * std::numbers::pi / s.period;
-  const double k = wave_number(omega, s.water_depth, g_abs), kh = k * s.water_depth;
-  const double L = 2 * std::numbers::pi / k;
-  const double limit = 0.142 * std::tanh(kh) * L;
+  TargetWave w;
+  w.k = wave_number(2 * std::numbers::pi / s.period, s.water_depth, g_abs);
+  w.kh = w.k * s.water_depth;
+  w.L = 2 * std::numbers::pi / w.k;
+  const double limit = 0.142 * std::tanh(w.kh) * w.L;
   if (s.wave_height > limit)
     r.fail(m + "wave_height", fmt::format("{:g} m breaks: the steepest wave of period {:g} s in {:g} m of water "
                                           "(L = {:.4g} m) is H = 0.142 tanh(kh) L = {:.4g} m (Miche 1944)",
-                                          s.wave_height, s.period, s.water_depth, L, limit));
-  const double stroke = s.wave_height / piston_height_over_stroke(kh);
+                                          s.wave_height, s.period, s.water_depth, w.L, limit));
+  return w;
+}
+void record_wave(Reader& r, const std::string& m, const TargetWave& w, double stroke) {
+  r.derived(m + "wavelength", fmt::format("{:.6g}", w.L));
+  r.derived(m + "kh", fmt::format("{:.6g}", w.kh));
+  r.derived(m + "stroke", fmt::format("{:.6g}", stroke));
+}
+
+// A piston wave maker: the paddle's sinusoidal stroke along x from the target wave by Biesel's
+// transfer function (boundaries/wave_theory.hpp), its ramp, and the limits that make no wave.
+void read_piston_wave(Reader& r, const CaseSpec& c, std::size_t i, GeometryBlock& g) {
+  const std::string m = fmt::format("geometry[{}].motion.", i);
+  const TargetWave w = read_target_wave(r, c, g, m);
+  double g_abs = 0;
+  for (int d = 0; d < c.dim; ++d) g_abs += c.gravity[d] * c.gravity[d];
+  if (std::abs(c.gravity[0]) > 1e-12 * std::sqrt(g_abs))
+    r.fail(m + "type", "the piston moves along x: gravity must have no x component");
+  MotionSpec& s = g.motion;
+  const double stroke = s.wave_height / piston_height_over_stroke(w.kh);
   s.amplitude[0] = 0.5 * stroke;
   s.amplitude[1] = s.amplitude[2] = 0;
   s.frequency = 1 / s.period;
   s.phase = 0;
-  r.derived(m + "wavelength", fmt::format("{:.6g}", L));
-  r.derived(m + "kh", fmt::format("{:.6g}", kh));
-  r.derived(m + "stroke", fmt::format("{:.6g}", stroke));
+  record_wave(r, m, w, stroke);
 }
 
 // A rotation about an axis through a point (rotation, flap_wave): the point, and in 3-D the axis.
@@ -573,31 +591,14 @@ void read_flap_wave(Reader& r, const CaseSpec& c, std::size_t i, GeometryBlock& 
   const std::string m = fmt::format("geometry[{}].motion.", i);
   MotionSpec& s = g.motion;
   read_rotation_axis(r, c, m, s);
-  r.need(m + "wave_height", g);
-  r.need(m + "period", g);
-  r.need(m + "water_depth", g);
+  const TargetWave w = read_target_wave(r, c, g, m);
   r.read(m + "hinge_height", g);
-  r.read(m + "ramp", g, 2 * s.period);
   if (!(s.hinge_height < s.water_depth)) r.fail(m + "hinge_height", "must lie below the still-water level (less than water_depth)");
-  double g_abs = 0;
-  for (int d = 0; d < c.dim; ++d) g_abs += c.gravity[d] * c.gravity[d];
-  g_abs = std::sqrt(g_abs);
-  if (!(g_abs > 0)) r.fail(m + "type", "a wave maker needs gravity (physics.gravity): water waves are gravity waves");
-  const double omega = 2 * std::numbers::pi / s.period;
-  const double k = wave_number(omega, s.water_depth, g_abs), kh = k * s.water_depth;
-  const double L = 2 * std::numbers::pi / k;
-  const double limit = 0.142 * std::tanh(kh) * L;
-  if (s.wave_height > limit)
-    r.fail(m + "wave_height", fmt::format("{:g} m breaks: the steepest wave of period {:g} s in {:g} m of water "
-                                          "(L = {:.4g} m) is H = 0.142 tanh(kh) L = {:.4g} m (Miche 1944)",
-                                          s.wave_height, s.period, s.water_depth, L, limit));
-  const double stroke = s.wave_height / hinged_flap_height_over_stroke(kh, k * s.hinge_height);
+  const double stroke = s.wave_height / hinged_flap_height_over_stroke(w.kh, w.k * s.hinge_height);
   s.angle = std::atan(0.5 * stroke / (s.water_depth - s.hinge_height));
   s.frequency = 1 / s.period;
   s.phase = 0;
-  r.derived(m + "wavelength", fmt::format("{:.6g}", L));
-  r.derived(m + "kh", fmt::format("{:.6g}", kh));
-  r.derived(m + "stroke", fmt::format("{:.6g}", stroke));
+  record_wave(r, m, w, stroke);
   r.derived(m + "angle_amplitude", fmt::format("{:.6g} degrees", s.angle * 180 / std::numbers::pi));
 }
 
