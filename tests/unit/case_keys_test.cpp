@@ -52,13 +52,8 @@ max = [0.5, 0.6]
 )";
 
 // An inlet and a flap wave maker (WCSPH and Riemann SPH only): their keys at their defaults.
-const std::string kInlet = R"(
-[[geometry]]
-shape = "box"
-kind = "wall"
-min = [-0.2, 0.0]
-max = [-0.1, 0.6]
-motion = { type = "flap_wave", center = [-0.1, 0.0], wave_height = 0.02, period = 1.5, water_depth = 0.4 }
+const std::string kInlet = test::paddle_block(
+    "{ type = \"flap_wave\", center = [-0.1, 0.0], wave_height = 0.02, period = 1.5, water_depth = 0.4 }") + R"(
 [[open_boundary]]
 type = "inlet"
 min = [0.5, 0.0]

@@ -15,6 +15,7 @@
 #include "seiche/geometry/lattice_fill.hpp"
 #include "seiche/geometry/mesh.hpp"
 #include "seiche/io/case_reader.hpp"
+#include "tiny_case.hpp"
 
 using namespace seiche;
 namespace fs = std::filesystem;
@@ -161,17 +162,7 @@ TEST(Mesh, RefusesOpenInconsistentAndInsideOutMeshes) {
 TEST(Mesh, CaseReaderResolvesTheFileAndRecordsTheMesh) {
   const std::string path = write_ascii_stl("box.stl", box_triangles(kLo, kHi));
   const std::string dir = fs::path(path).parent_path().string();
-  const std::string text = R"([case]
-dimension = 3
-end_time = 0.1
-
-[fluid]
-density = 1000.0
-max_speed = 2.0
-
-[sph]
-dp = 0.02
-
+  const std::string text = test::kTinyHead3D + R"(
 [[geometry]]
 shape = "mesh"
 kind = "fluid"

@@ -230,23 +230,23 @@ TEST(OpenBoundary, CaseReaderTakesAZone) {
 }
 
 TEST(OpenBoundary, CaseReaderRefusals) {
-  const std::string thin = open_error("min = [-0.2, 0.0]", "min = [-0.05, 0.0]");
-  EXPECT_NE(thin.find("less than the kernel support"), std::string::npos) << thin;
-  EXPECT_NE(thin.find("open_boundary[0].max"), std::string::npos) << thin;
-  const std::string frac = open_error("min = [-0.2, 0.0]", "min = [-0.225, 0.0]");
-  EXPECT_NE(frac.find("not a whole number of particle spacings"), std::string::npos) << frac;
-  const std::string normal = open_error("normal = [1.0, 0.0]", "normal = [0.7, 0.7]");
-  EXPECT_NE(normal.find("unit vector along one axis"), std::string::npos) << normal;
-  const std::string outward = open_error("velocity = [0.5, 0.0]", "velocity = [-0.5, 0.0]");
-  EXPECT_NE(outward.find("must point into the fluid"), std::string::npos) << outward;
-  const std::string none = open_error("velocity = [0.5, 0.0]\n", "");
-  EXPECT_NE(none.find("missing required key"), std::string::npos) << none;
-  const std::string hydro = open_error("velocity = [0.5, 0.0]", "velocity = [0.5, 0.0]\npressure_mode = \"hydrostatic\"");
-  EXPECT_NE(hydro.find("give level"), std::string::npos) << hydro;
-  const std::string isph = open_error("dp = 0.05\n", "dp = 0.05\nscheme = \"isph\"\n");
-  EXPECT_NE(isph.find("open boundaries need sph.scheme"), std::string::npos) << isph;
-  const std::string outside = open_error("min = [-0.3, -0.1]", "min = [-0.1, -0.1]");
-  EXPECT_NE(outside.find("reaches outside the domain"), std::string::npos) << outside;
-  const std::string press = open_error("velocity = [0.5, 0.0]", "velocity = [0.5, 0.0]\npressure = 2.0");
-  EXPECT_NE(press.find("applies to pressure_mode = \"prescribed\" only"), std::string::npos) << press;
+  struct Refusal {
+    const char *from, *to, *says;
+  };
+  const Refusal refusals[] = {
+      {"min = [-0.2, 0.0]", "min = [-0.05, 0.0]", "open_boundary[0].max"},  // the key named
+      {"min = [-0.2, 0.0]", "min = [-0.05, 0.0]", "less than the kernel support"},
+      {"min = [-0.2, 0.0]", "min = [-0.225, 0.0]", "not a whole number of particle spacings"},
+      {"normal = [1.0, 0.0]", "normal = [0.7, 0.7]", "unit vector along one axis"},
+      {"velocity = [0.5, 0.0]", "velocity = [-0.5, 0.0]", "must point into the fluid"},
+      {"velocity = [0.5, 0.0]\n", "", "missing required key"},
+      {"velocity = [0.5, 0.0]", "velocity = [0.5, 0.0]\npressure_mode = \"hydrostatic\"", "give level"},
+      {"dp = 0.05\n", "dp = 0.05\nscheme = \"isph\"\n", "open boundaries need sph.scheme"},
+      {"min = [-0.3, -0.1]", "min = [-0.1, -0.1]", "reaches outside the domain"},
+      {"velocity = [0.5, 0.0]", "velocity = [0.5, 0.0]\npressure = 2.0", "applies to pressure_mode = \"prescribed\" only"},
+  };
+  for (const Refusal& r : refusals) {
+    const std::string e = open_error(r.from, r.to);
+    EXPECT_NE(e.find(r.says), std::string::npos) << r.to << ": " << e;
+  }
 }

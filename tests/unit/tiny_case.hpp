@@ -25,4 +25,23 @@ min = [0.0, 0.0]
 max = [0.5, 0.5]
 )";
 
+// The same case's head in 3-D.
+inline const std::string kTinyHead3D = R"([case]
+dimension = 3
+end_time = 0.1
+
+[fluid]
+density = 1000.0
+max_speed = 2.0
+
+[sph]
+dp = 0.02
+)";
+
+// A wall block beside the tiny case's water (a paddle at x = -0.2 to -0.1 m, 0.6 m high) with the
+// given inline motion table, e.g. "{ type = \"piston_wave\", ... }".
+inline std::string paddle_block(const std::string& motion) {
+  return "\n[[geometry]]\nshape = \"box\"\nkind = \"wall\"\nmin = [-0.2, 0.0]\nmax = [-0.1, 0.6]\nmotion = " + motion + "\n";
+}
+
 }  // namespace seiche::test

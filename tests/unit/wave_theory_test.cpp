@@ -75,14 +75,8 @@ TEST(WaveTheory, PistonMotionDerivativesThroughTheRamp) {
 }
 
 TEST(WaveTheory, CaseReaderSetsTheStrokeAndRefusesABreakingWave) {
-  const std::string paddle = R"(
-[[geometry]]
-shape = "box"
-kind = "wall"
-min = [-0.2, 0.0]
-max = [-0.1, 0.6]
-motion = { type = "piston_wave", wave_height = 0.05, period = 1.5, water_depth = 0.4 }
-)";
+  const std::string paddle =
+      test::paddle_block("{ type = \"piston_wave\", wave_height = 0.05, period = 1.5, water_depth = 0.4 }");
   const CaseSpec c = read_case_text(test::kTinyCase + paddle, "flume.toml");
   const MotionSpec& s = c.geometry[1].motion;
   EXPECT_EQ(s.kind, MotionKind::PistonWave);
@@ -173,14 +167,8 @@ TEST(WaveTheory, RotationAboutAHingeMovesWallsRigidly) {
 }
 
 TEST(WaveTheory, CaseReaderSetsTheFlapAngle) {
-  const std::string flap = R"(
-[[geometry]]
-shape = "box"
-kind = "wall"
-min = [-0.2, 0.0]
-max = [-0.1, 0.6]
-motion = { type = "flap_wave", center = [-0.1, 0.0], wave_height = 0.04, period = 1.5, water_depth = 0.4, hinge_height = 0.1 }
-)";
+  const std::string flap = test::paddle_block(
+      "{ type = \"flap_wave\", center = [-0.1, 0.0], wave_height = 0.04, period = 1.5, water_depth = 0.4, hinge_height = 0.1 }");
   const CaseSpec c = read_case_text(test::kTinyCase + flap, "flume.toml");
   const MotionSpec& s = c.geometry[1].motion;
   EXPECT_EQ(s.kind, MotionKind::FlapWave);
