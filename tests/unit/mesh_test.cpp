@@ -162,7 +162,7 @@ TEST(Mesh, RefusesOpenInconsistentAndInsideOutMeshes) {
 TEST(Mesh, CaseReaderResolvesTheFileAndRecordsTheMesh) {
   const std::string path = write_ascii_stl("box.stl", box_triangles(kLo, kHi));
   const std::string dir = fs::path(path).parent_path().string();
-  const std::string text = test::kTinyHead3D + R"(
+  const std::string text = test::tiny_head_3d() + R"(
 [[geometry]]
 shape = "mesh"
 kind = "fluid"

@@ -25,18 +25,13 @@ min = [0.0, 0.0]
 max = [0.5, 0.5]
 )";
 
-// The same case's head in 3-D.
-inline const std::string kTinyHead3D = R"([case]
-dimension = 3
-end_time = 0.1
-
-[fluid]
-density = 1000.0
-max_speed = 2.0
-
-[sph]
-dp = 0.02
-)";
+// The same case's head in 3-D, with dp = 0.02 m.
+inline std::string tiny_head_3d() {
+  std::string s = kTinyHead;
+  s.replace(s.find("dimension = 2"), 13, "dimension = 3");
+  s.replace(s.find("dp = 0.05"), 9, "dp = 0.02");
+  return s;
+}
 
 // A wall block beside the tiny case's water (a paddle at x = -0.2 to -0.1 m, 0.6 m high) with the
 // given inline motion table, e.g. "{ type = \"piston_wave\", ... }".
