@@ -26,6 +26,9 @@ find_package(Eigen3 REQUIRED NO_MODULE)  # sparse solvers of the ISPH pressure P
 find_package(CGAL REQUIRED)  # triangle meshes as geometry (STL, OBJ): reading, repair, AABB distances, inside tests
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)  # checksums of checkpoints and restarted series
+# CSV tables named by case files (a bed profile, a paddle's measured stroke): libcsv (RFC 4180).
+find_path(CSV_INCLUDE_DIR csv.h REQUIRED)
+find_library(CSV_LIBRARY csv REQUIRED)
 
 # Warnings apply to our own targets only.
 add_library(seiche_warnings INTERFACE)

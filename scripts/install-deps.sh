@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev                    # sparse linear algebra (ISPH pressure Poisson equation)
   libcgal-dev                      # triangle meshes as geometry: STL/OBJ reading, AABB distances, inside tests
   libmuparser-dev                  # expressions of x, y, z in case files (initial fields)
+  libcsv-dev                       # CSV tables named by case files (bed profiles, paddle strokes)
   libxxhash-dev pkg-config         # checksums (XXH3) of checkpoints and of the series a restart continues
   libgtest-dev libbenchmark-dev    # tests and micro-benchmarks
   # The sanitize preset (docs/fuzzing.md): clang, its OpenMP runtime, the ASan/UBSan/libFuzzer

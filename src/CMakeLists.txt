@@ -23,6 +23,7 @@ add_library(seiche_core
   seiche/io/case_reader.cpp
   seiche/io/expression.cpp
   seiche/io/csv_series.cpp
+  seiche/io/csv_table.cpp
   seiche/io/checkpoint.cpp
   seiche/io/vtu_writer.cpp
   seiche/run/progress.cpp
@@ -39,7 +40,8 @@ set_source_files_properties(seiche/core/isa.cpp PROPERTIES
 target_link_libraries(seiche_core
   PUBLIC seiche_options OpenMP::OpenMP_CXX fmt::fmt PkgConfig::XXHASH
   PRIVATE Eigen3::Eigen CGAL::CGAL
-  PRIVATE seiche_warnings tomlplusplus::tomlplusplus muparser::muparser)
+  PRIVATE seiche_warnings tomlplusplus::tomlplusplus muparser::muparser ${CSV_LIBRARY})
+target_include_directories(seiche_core SYSTEM PRIVATE ${CSV_INCLUDE_DIR})
 
 # Validation (`seiche validate`): error norms, observed order and GCI, analytical solutions, kernel
 # moments, reference data, the report. The comparison modules, one file per case in

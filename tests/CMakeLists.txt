@@ -25,6 +25,7 @@ seiche_test(unit_tests unit
   unit/case_parse_test.cpp
   unit/case_keys_test.cpp
   unit/wave_theory_test.cpp
+  unit/wave_maker_test.cpp
   unit/open_boundary_test.cpp
   unit/mesh_test.cpp
   unit/heightmap_test.cpp

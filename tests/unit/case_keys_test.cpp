@@ -71,7 +71,19 @@ std::vector<std::string> cases() {
   mesh3d.replace(mesh3d.find("dimension = 2"), 13, "dimension = 3");
   mesh3d += std::string("[[geometry]]\nshape = \"mesh\"\nkind = \"fluid\"\nfile = \"") + SEICHE_SOURCE_DIR +
             "/cases/meshes/breakwater.stl\"\n";
+  // Wave makers: a regular piston (order), a flap from a spectrum (seed, components), a table path.
+  const std::string path = test::write_temp_file("keys_path.csv", "t,x\n0,0\n1,0.01\n");
+  auto wall = [](double x0, const std::string& motion) {
+    return "[[geometry]]\nshape = \"box\"\nkind = \"wall\"\nmin = [" + std::to_string(x0) + ", 0.0]\nmax = [" +
+           std::to_string(x0 + 0.1) + ", 0.6]\nmotion = " + motion + "\n";
+  };
+  const std::string makers =
+      test::paddle_block("{ type = \"piston_wave\", wave_height = 0.02, period = 1.5, water_depth = 0.4 }") +
+      wall(-0.5, "{ type = \"flap_wave\", center = [-0.4, 0.0], spectrum = \"jonswap\", significant_height = 0.02, "
+                 "peak_period = 1.5, water_depth = 0.4 }") +
+      wall(-0.8, "{ type = \"table\", file = \"" + path + "\", time = \"t\", x = \"x\" }");
   return {no_density + kBlocks,
+          kBase + kBlocks + makers,
           kBase + "scheme = \"riemann\"\n" + kBlocks + kInlet,
           kBase + "scheme = \"isph\"\n[isph]\nsolver = \"gmres\"\n" + kBlocks,
           kBase + "scheme = \"isph\"\n[walls]\nguard = \"lennard_jones\"\n" + kBlocks,

@@ -19,12 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string write_file(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / ("seiche_heights_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  std::ofstream(dir / name) << text;
-  return (dir / name).string();
-}
+std::string write_file(const std::string& name, const std::string& text) { return test::write_temp_file(name, text); }
 
 std::string load_error(const std::string& path, int dim) {
   try {
@@ -92,7 +87,8 @@ TEST(HeightMap, RefusesBadFiles) {
   EXPECT_NE(back.find("does not increase"), std::string::npos) << back;
   EXPECT_NE(back.find(":3:"), std::string::npos) << back;  // the line
   const std::string nan = load_error(write_file("word.csv", "0, 0\n1, deep\n"), 2);
-  EXPECT_NE(nan.find("'deep' is not a number"), std::string::npos) << nan;
+  EXPECT_NE(nan.find("'deep', not a finite number"), std::string::npos) << nan;
+  EXPECT_NE(nan.find(":2:"), std::string::npos) << nan;
   const std::string nodata = load_error(write_file("nodata.asc", "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n"
                                                                  "NODATA_value -9999\n1 -9999\n1 1\n"), 3);
   EXPECT_NE(nodata.find("NODATA"), std::string::npos) << nodata;

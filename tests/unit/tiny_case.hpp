@@ -1,9 +1,22 @@
 #pragma once
 // The smallest valid case the parser tests start from: a 2-D box of water. kTinyHead ends in the
 // [sph] table, so a test can add [sph] keys after it; kTinyCase adds the fluid block.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace seiche::test {
+
+// Writes `text` to a file `name` in a temporary folder of this process; returns its path.
+inline std::string write_temp_file(const std::string& name, const std::string& text) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("seiche_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / name) << text;
+  return (dir / name).string();
+}
 
 inline const std::string kTinyHead = R"([case]
 dimension = 2

@@ -6,16 +6,30 @@
 // piston wave maker is a sinusoidal translation along x whose amplitude grows from zero over
 // `ramp` seconds (a half-cosine ramp, so that the paddle starts without a jump in velocity or
 // acceleration); the case reader sets its amplitude from the wave it is to make
-// (boundaries/wave_theory.hpp).
+// (boundaries/wave_theory.hpp), and for a second-order or an irregular wave the harmonics its
+// signal sums. A table motion follows a path and an angle given as samples (a CSV time series:
+// a measured paddle stroke, a gate's opening), through natural cubic splines
+// (core/path_spline.hpp), the rotation about a centre that moves with the path; a solitary wave
+// maker is a piston on the path of Goring (1978), integrated by the reader into such a spline.
 
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <vector>
 
+#include "seiche/core/path_spline.hpp"
 #include "seiche/core/vec.hpp"
 
 namespace seiche {
 
-enum class MotionKind { None, Linear, Sinusoidal, Sliding, PistonWave, Rotation, FlapWave };
+enum class MotionKind { None, Linear, Sinusoidal, Sliding, PistonWave, Rotation, FlapWave, Table, SolitaryWave };
+enum class WaveSpectrum { None, Jonswap, PiersonMoskowitz };
+
+// One component w [sin(omega tau + phase) - sin(phase)] of an oscillating motion's signal.
+struct Harmonic {
+  double weight = 1, omega = 0, phase = 0;
+  bool operator==(const Harmonic&) const = default;
+};
 
 struct MotionSpec {
   MotionKind kind = MotionKind::None;
@@ -26,10 +40,22 @@ struct MotionSpec {
   double start = 0;                 // s: at rest before this time
   double ramp = 0;                  // s: piston wave, the time over which the amplitude grows to its own
   double wave_height = 0, period = 0, water_depth = 0;  // piston and flap wave: the target wave (m, s, m)
-  double center[3] = {0, 0, 0};     // rotation, flap wave: a point of the axis (the hinge), m
-  double axis[3] = {0, 0, 1};       // rotation, flap wave: the axis (unit; 2-D: z)
+  double center[3] = {0, 0, 0};     // rotation, flap wave, table: a point of the axis (the hinge), m
+  double axis[3] = {0, 0, 1};       // rotation, flap wave, table: the axis (unit; 2-D: z)
   double angle = 0;                 // rotation: amplitude of theta(t) = angle [sin(w (t - t0) + phase) - sin(phase)], rad
   double hinge_height = 0;          // flap wave: the hinge's height above the bed, m
+  int order = 1;                    // piston wave: 1 (Biesel) or 2 (with Madsen's second harmonic)
+  WaveSpectrum spectrum = WaveSpectrum::None;  // piston and flap wave: irregular waves from this spectrum
+  double significant_height = 0, peak_period = 0, gamma = 3.3;  // the spectrum's Hs (m), Tp (s), peak enhancement
+  long long seed = 1;               // the spectrum's random phases
+  int components = 200;             // the spectrum's harmonics
+  std::string file, time_column, path_column[3], angle_column, stroke_column;  // table: the CSV and its columns
+  double stroke_height = 0;         // table: the stroke column is a displacement this far from the centre, m
+  double time_shift = 0, scale = 1;  // table: a row at time t acts at t + time_shift; its columns times scale
+  // Derived by the reader:
+  std::vector<Harmonic> harmonics;  // the signal's components; empty: one, {1, 2 pi frequency, phase}
+  PathSpline path[3];              // table, solitary wave: the displacement along x, y, z (m); empty: none
+  PathSpline turn;                 // table: theta(t) (rad) about the axis through the moving centre
   bool operator==(const MotionSpec&) const = default;
 };
 
@@ -53,67 +79,73 @@ struct Motion {
     ddr = 0.5 * a * a * std::cos(a * tau);
   }
   bool oscillates() const { return s.kind == MotionKind::Sinusoidal || s.kind == MotionKind::PistonWave; }
-  bool rotates() const { return s.kind == MotionKind::Rotation || s.kind == MotionKind::FlapWave; }
+  bool tabulated() const { return s.kind == MotionKind::Table || s.kind == MotionKind::SolitaryWave; }
+  bool rotates() const {
+    return s.kind == MotionKind::Rotation || s.kind == MotionKind::FlapWave || (s.kind == MotionKind::Table && !s.turn.empty());
+  }
 
-  // The ramped sinusoid r(tau) [sin(w tau + phi) - sin(phi)] (k = 0) and its first two time
-  // derivatives (k = 1, 2), 0 before the start.
+  // The ramped signal r(tau) sum_h w_h [sin(omega_h tau + phi_h) - sin(phi_h)] (k = 0) and its
+  // first two time derivatives (k = 1, 2), 0 before the start (the rates at the start are those
+  // just after it).
   double sinusoid(double t, int k) const {
     const double tau = t - s.start;
-    if (tau <= 0) return 0;
+    if (k == 0 ? tau <= 0 : tau < 0) return 0;
     double r, dr, ddr;
     ramp_of(tau, r, dr, ddr);
-    const double w = 2 * std::numbers::pi * s.frequency;
-    const double sn = std::sin(w * tau + s.phase), cs = std::cos(w * tau + s.phase), base = sn - std::sin(s.phase);
-    if (k == 0) return r * base;
-    if (k == 1) return r * w * cs + dr * base;
-    return -r * w * w * sn + 2 * dr * w * cs + ddr * base;
+    double f0 = 0, f1 = 0, f2 = 0;
+    auto add = [&](double wgt, double w, double phi) {
+      const double sn = std::sin(w * tau + phi), cs = std::cos(w * tau + phi);
+      f0 += wgt * (sn - std::sin(phi));
+      f1 += wgt * w * cs;
+      f2 -= wgt * w * w * sn;
+    };
+    if (s.harmonics.empty()) add(1, 2 * std::numbers::pi * s.frequency, s.phase);
+    for (const Harmonic& h : s.harmonics) add(h.weight, h.omega, h.phase);
+    if (k == 0) return r * f0;
+    if (k == 1) return r * f1 + dr * f0;
+    return r * f2 + 2 * dr * f1 + ddr * f0;
+  }
+  // A table's spline relative to its first sample (the block is written where that puts it).
+  static double table_value(const PathSpline& c, double t, int k) {
+    if (c.empty()) return 0;
+    return k == 0 ? c(t) - c.y.front() : c(t, k);
   }
   // Rotation: the angle theta(t) from the start (rad) and its rates.
-  double angle(double t) const { return rotates() ? s.angle * sinusoid(t, 0) : 0; }
-  double angular_velocity(double t) const { return rotates() ? s.angle * sinusoid(t, 1) : 0; }
-  double angular_acceleration(double t) const { return rotates() ? s.angle * sinusoid(t, 2) : 0; }
+  double angle(double t) const { return turning(t, 0); }
+  double angular_velocity(double t) const { return turning(t, 1); }
+  double angular_acceleration(double t) const { return turning(t, 2); }
+  double turning(double t, int k) const {
+    if (!rotates()) return 0;
+    if (s.kind == MotionKind::Table) return table_value(s.turn, t, k);
+    return s.angle * sinusoid(t, k);
+  }
 
-  Vec<D, double> displacement(double t) const {
+  // The translation's k-th time derivative (k = 0: the displacement from the initial position).
+  Vec<D, double> translation(double t, int k) const {
     Vec<D, double> d = Vec<D, double>::zero();
     const double tau = t - s.start;
-    if (tau <= 0) return d;
-    if (s.kind == MotionKind::Linear) {
-      for (int i = 0; i < D; ++i) d[i] = s.velocity[i] * tau;
+    if (tabulated()) {
+      for (int i = 0; i < D; ++i) d[i] = table_value(s.path[i], t, k);
+      return d;
+    }
+    if (k == 0 ? tau <= 0 : tau < 0) return d;
+    if (s.kind == MotionKind::Linear || (s.kind == MotionKind::Sliding && k == 1)) {
+      if (k == 2) return d;
+      for (int i = 0; i < D; ++i) d[i] = s.velocity[i] * (k == 0 ? tau : 1.0);
     } else if (oscillates()) {
-      double r, dr, ddr;
-      ramp_of(tau, r, dr, ddr);
-      const double w = 2 * std::numbers::pi * s.frequency;
-      const double f = r * (std::sin(w * tau + s.phase) - std::sin(s.phase));
+      const double f = sinusoid(t, k);
       for (int i = 0; i < D; ++i) d[i] = s.amplitude[i] * f;
     }
     return d;
   }
-  Vec<D, double> velocity(double t) const {
-    Vec<D, double> v = Vec<D, double>::zero();
-    const double tau = t - s.start;
-    if (tau < 0) return v;
-    if (s.kind == MotionKind::Linear || s.kind == MotionKind::Sliding) {
-      for (int i = 0; i < D; ++i) v[i] = s.velocity[i];
-    } else if (oscillates()) {
-      double r, dr, ddr;
-      ramp_of(tau, r, dr, ddr);
-      const double w = 2 * std::numbers::pi * s.frequency;
-      const double f = r * w * std::cos(w * tau + s.phase) + dr * (std::sin(w * tau + s.phase) - std::sin(s.phase));
-      for (int i = 0; i < D; ++i) v[i] = s.amplitude[i] * f;
-    }
-    return v;
-  }
-  Vec<D, double> acceleration(double t) const {
-    Vec<D, double> a = Vec<D, double>::zero();
-    const double tau = t - s.start;
-    if (tau < 0 || !oscillates()) return a;
-    double r, dr, ddr;
-    ramp_of(tau, r, dr, ddr);
-    const double w = 2 * std::numbers::pi * s.frequency;
-    const double sn = std::sin(w * tau + s.phase), cs = std::cos(w * tau + s.phase);
-    const double f = -r * w * w * sn + 2 * dr * w * cs + ddr * (sn - std::sin(s.phase));
-    for (int i = 0; i < D; ++i) a[i] = s.amplitude[i] * f;
-    return a;
+  Vec<D, double> displacement(double t) const { return translation(t, 0); }
+  Vec<D, double> velocity(double t) const { return translation(t, 1); }
+  Vec<D, double> acceleration(double t) const { return translation(t, 2); }
+  // The axis' point at time t (rotations about a centre carried by the path).
+  Vec<D, double> center_at(double t) const {
+    Vec<D, double> c = displacement(t);
+    for (int i = 0; i < D; ++i) c[i] += s.center[i];
+    return c;
   }
 };
 

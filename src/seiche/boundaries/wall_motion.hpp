@@ -11,16 +11,20 @@
 
 namespace seiche {
 
-// A rotation by `angle` about the axis through `center` (Rodrigues' formula, in double), and the
-// velocity w axis x (x - center) of the turned point.
+// A rotation by `angle` about the axis through `center` (Rodrigues' formula, in double), the
+// centre carried to `moved` meanwhile, and the velocity v + w axis x (x - moved) of the turned point.
 struct RigidTurn {
   bool on = false;
-  double c[3] = {}, R[3][3] = {}, w[3] = {};
+  double c[3] = {}, c1[3] = {}, v[3] = {}, R[3][3] = {}, w[3] = {};
   RigidTurn() = default;
-  RigidTurn(const double center[3], const double axis[3], double angle, double rate) : on(true) {
+  RigidTurn(const double center[3], const double axis[3], double angle, double rate, const double moved[3] = nullptr,
+            const double velocity[3] = nullptr)
+      : on(true) {
     double k[3], len = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
     for (int d = 0; d < 3; ++d) {
       c[d] = center[d];
+      c1[d] = moved ? moved[d] : center[d];
+      v[d] = velocity ? velocity[d] : 0;
       k[d] = axis[d] / len;
       w[d] = rate * k[d];
     }
@@ -34,10 +38,10 @@ struct RigidTurn {
     double r[3] = {0, 0, 0}, q[3];
     for (int d = 0; d < D; ++d) r[d] = double(x[d]) - c[d];
     for (int a = 0; a < 3; ++a) q[a] = R[a][0] * r[0] + R[a][1] * r[1] + R[a][2] * r[2];
-    const double v[3] = {w[1] * q[2] - w[2] * q[1], w[2] * q[0] - w[0] * q[2], w[0] * q[1] - w[1] * q[0]};
+    const double wq[3] = {w[1] * q[2] - w[2] * q[1], w[2] * q[0] - w[0] * q[2], w[0] * q[1] - w[1] * q[0]};
     for (int d = 0; d < D; ++d) {
-      x[d] = static_cast<real>(c[d] + q[d]);
-      u[d] = static_cast<real>(v[d]);
+      x[d] = static_cast<real>(c1[d] + q[d]);
+      u[d] = static_cast<real>(v[d] + wq[d]);
     }
   }
 };
@@ -57,9 +61,14 @@ void move_wall_blocks(const std::vector<Motion<D>>& motions, ParticleSet<D>& ps,
     moving[g] = motions[g].moving();
     shift[g] = (motions[g].displacement(t1) - motions[g].displacement(t0)).template cast<real>();
     vel[g] = motions[g].velocity(t1).template cast<real>();
-    if (motions[g].rotates())
-      turn[g] = RigidTurn(motions[g].s.center, motions[g].s.axis, motions[g].angle(t1) - motions[g].angle(t0),
-                          motions[g].angular_velocity(t1));
+    if (motions[g].rotates()) {  // about the centre where the path has carried it
+      double c0[3] = {0, 0, 0}, c1[3] = {0, 0, 0}, v1[3] = {0, 0, 0};
+      const auto a = motions[g].center_at(t0), b = motions[g].center_at(t1), u = motions[g].velocity(t1);
+      for (int d = 0; d < D; ++d) c0[d] = a[d], c1[d] = b[d], v1[d] = u[d];
+      for (int d = D; d < 3; ++d) c0[d] = c1[d] = motions[g].s.center[d];
+      turn[g] = RigidTurn(c0, motions[g].s.axis, motions[g].angle(t1) - motions[g].angle(t0), motions[g].angular_velocity(t1),
+                          c1, v1);
+    }
   }
   const std::size_t n = ps.size();
 #pragma omp parallel for schedule(static) if (n >= parallel_min_particles)

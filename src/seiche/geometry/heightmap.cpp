@@ -1,5 +1,7 @@
 #include "seiche/geometry/heightmap.hpp"
 
+#include "seiche/io/csv_table.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -64,37 +66,20 @@ std::shared_ptr<const HeightMap> HeightMap::load(const std::string& path, int di
   std::string line;
   int ln = 0;
   auto bad = [&](const std::string& what) { return HeightMapError(fmt::format("{}:{}: {}", path, ln, what)); };
-  if (dim == 2) {  // x, z pairs; '#' comments and a header line of names are skipped
-    std::vector<std::pair<double, double>> pts;
-    while (std::getline(in, line)) {
-      ++ln;
-      const std::string t = trimmed(line);
-      if (t.empty() || t[0] == '#') continue;
-      std::string a, b;
-      std::stringstream ss(t);
-      if (!std::getline(ss, a, ',') || !std::getline(ss, b, ',')) throw bad("expected two columns x, z separated by a comma");
-      char* end = nullptr;
-      const std::string at = trimmed(a);
-      const double x = std::strtod(at.c_str(), &end);
-      if (end == at.c_str()) {
-        if (pts.empty()) continue;  // the header
-        throw bad(fmt::format("'{}' is not a number", at));
-      }
-      const std::string bt = trimmed(b);
-      const double z = std::strtod(bt.c_str(), &end);
-      if (end == bt.c_str() || !std::isfinite(x) || !std::isfinite(z)) throw bad(fmt::format("'{}' is not a number", bt));
-      if (!pts.empty() && !(x > pts.back().first))
-        throw bad(fmt::format("x = {} does not increase (the previous point's is {})", x, pts.back().first));
-      pts.emplace_back(x, z);
+  if (dim == 2) {  // x, z pairs (io/csv_table.hpp: '#' comments, an optional header row)
+    CsvTable t;
+    try {
+      t = read_csv_table(path);
+    } catch (const CsvTableError& e) {
+      throw HeightMapError(e.what());
     }
-    ln = 0;
-    if (pts.size() < 2) throw bad("a profile needs at least two points x, z");
-    std::vector<double> xs, zs;
-    for (const auto& [x, z] : pts) {
-      xs.push_back(x);
-      zs.push_back(z);
-    }
-    return std::make_shared<HeightMap>(std::move(xs), std::vector<double>{}, std::move(zs));
+    if (t.columns.size() != 2) throw HeightMapError(fmt::format("{}: expected two columns x, z (it has {})", path, t.columns.size()));
+    const std::vector<double>&xs = t.columns[0], &zs = t.columns[1];
+    for (std::size_t k = 1; k < xs.size(); ++k)
+      if (!(xs[k] > xs[k - 1]))
+        throw HeightMapError(fmt::format("{}:{}: x = {} does not increase (the previous point's is {})", path, t.lines[k], xs[k], xs[k - 1]));
+    if (xs.size() < 2) throw HeightMapError(fmt::format("{}: a profile needs at least two points x, z", path));
+    return std::make_shared<HeightMap>(xs, std::vector<double>{}, zs);
   }
   // ESRI ASCII grid.
   std::map<std::string, double> head;

@@ -10,12 +10,14 @@
 #include <tuple>
 #include <map>
 #include <numbers>
+#include <random>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
 
 #include "seiche/boundaries/wave_theory.hpp"
 #include "seiche/io/case_schema.hpp"
+#include "seiche/io/csv_table.hpp"
 #include "seiche/io/expression.hpp"
 
 namespace seiche {
@@ -553,20 +555,230 @@ void record_wave(Reader& r, const std::string& m, const TargetWave& w, double st
 
 // A piston wave maker: the paddle's sinusoidal stroke along x from the target wave by Biesel's
 // transfer function (boundaries/wave_theory.hpp), its ramp, and the limits that make no wave.
-void read_piston_wave(Reader& r, const CaseSpec& c, std::size_t i, GeometryBlock& g) {
-  const std::string m = fmt::format("geometry[{}].motion.", i);
-  const TargetWave w = read_target_wave(r, c, g, m);
+double gravity_magnitude(const CaseSpec& c) {
   double g_abs = 0;
   for (int d = 0; d < c.dim; ++d) g_abs += c.gravity[d] * c.gravity[d];
-  if (std::abs(c.gravity[0]) > 1e-12 * std::sqrt(g_abs))
-    r.fail(m + "type", "the piston moves along x: gravity must have no x component");
+  return std::sqrt(g_abs);
+}
+
+// Irregular waves (motion.spectrum): the paddle's harmonics for a JONSWAP or Pierson-Moskowitz
+// spectrum of significant height Hs and peak period Tp, `components` frequencies evenly spaced over
+// [0.5, 3] fp (the spectrum's energy outside is below 0.1 % of m0), each of amplitude
+// a_i = sqrt(2 S(f_i) df) scaled so that 4 sqrt(sum a_i^2 / 2) = Hs, its random phase from `seed`
+// (std::mt19937_64, the same on every machine), and the paddle's amplitude for it by the
+// transfer function `height_over_stroke(k_i h)`: a_i / (H/S)_i along the stroke at the
+// still-water level. The first-order superposition of Dean & Dalrymple (1991), sec. 6.4.
+template <class Transfer>
+std::vector<Harmonic> spectrum_harmonics(Reader& r, const CaseSpec& c, GeometryBlock& g, const std::string& m,
+                                         Transfer height_over_stroke) {
   MotionSpec& s = g.motion;
+  r.read(m + "spectrum", g);
+  for (const char* k : {"wave_height", "period", "order"})
+    if (r.has(m + k)) r.fail(m + k, "does not apply with a spectrum (give significant_height and peak_period)");
+  r.need(m + "significant_height", g);
+  r.need(m + "peak_period", g);
+  r.need(m + "water_depth", g);
+  if (s.spectrum == WaveSpectrum::PiersonMoskowitz && r.has(m + "gamma"))
+    r.fail(m + "gamma", "the Pierson-Moskowitz spectrum has no peak enhancement (it is JONSWAP's gamma = 1)");
+  r.read(m + "gamma", g, s.spectrum == WaveSpectrum::Jonswap ? 3.3 : 1.0);
+  r.read(m + "seed", g);
+  r.read(m + "components", g);
+  r.read(m + "ramp", g, 2 * s.peak_period);
+  const double g_abs = gravity_magnitude(c);
+  if (!(g_abs > 0)) r.fail(m + "type", "a wave maker needs gravity (physics.gravity): water waves are gravity waves");
+  const double fp = 1 / s.peak_period, kp = wave_number(2 * std::numbers::pi * fp, s.water_depth, g_abs);
+  const double Lp = 2 * std::numbers::pi / kp, limit = 0.142 * std::tanh(kp * s.water_depth) * Lp;
+  if (s.significant_height > limit)
+    r.fail(m + "significant_height", fmt::format("{:g} m breaks at the peak period: the steepest wave of period {:g} s in "
+                                                 "{:g} m of water is H = 0.142 tanh(kh) L = {:.4g} m (Miche 1944)",
+                                                 s.significant_height, s.peak_period, s.water_depth, limit));
+  const int n = s.components;
+  const double f0 = 0.5 * fp, df = 2.5 * fp / n;
+  std::vector<double> a(static_cast<std::size_t>(n));
+  double m0 = 0;
+  for (int j = 0; j < n; ++j) {
+    const double f = f0 + (j + 0.5) * df;
+    a[static_cast<std::size_t>(j)] = std::sqrt(2 * jonswap_shape(f, fp, s.gamma) * df);
+    m0 += 0.5 * a[static_cast<std::size_t>(j)] * a[static_cast<std::size_t>(j)];
+  }
+  const double scale = s.significant_height / (4 * std::sqrt(m0));
+  std::mt19937_64 random(static_cast<std::uint64_t>(s.seed));
+  std::vector<Harmonic> out;
+  double variance = 0;
+  for (int j = 0; j < n; ++j) {
+    const double f = f0 + (j + 0.5) * df, w = 2 * std::numbers::pi * f;
+    const double kh = wave_number(w, s.water_depth, g_abs) * s.water_depth;
+    const double phase = 2 * std::numbers::pi * static_cast<double>(random() >> 11) * 0x1.0p-53;
+    const double amp = scale * a[static_cast<std::size_t>(j)];
+    out.push_back({amp / height_over_stroke(kh), w, phase});
+    variance += 0.5 * out.back().weight * out.back().weight;
+  }
+  r.derived(m + "peak_wavelength", fmt::format("{:.6g}", Lp));
+  r.derived(m + "rms_stroke", fmt::format("{:.6g}", std::sqrt(variance)));
+  return out;
+}
+
+void read_piston_wave(Reader& r, const CaseSpec& c, std::size_t i, GeometryBlock& g) {
+  const std::string m = fmt::format("geometry[{}].motion.", i);
+  const double g_abs = gravity_magnitude(c);
+  if (std::abs(c.gravity[0]) > 1e-12 * g_abs) r.fail(m + "type", "the piston moves along x: gravity must have no x component");
+  MotionSpec& s = g.motion;
+  s.amplitude[1] = s.amplitude[2] = 0;
+  s.phase = 0;
+  if (r.has(m + "spectrum")) {  // irregular: the harmonics carry the stroke (m) along x
+    s.harmonics = spectrum_harmonics(r, c, g, m, piston_height_over_stroke);
+    s.amplitude[0] = 1;
+    return;
+  }
+  const TargetWave w = read_target_wave(r, c, g, m);
   const double stroke = s.wave_height / piston_height_over_stroke(w.kh);
   s.amplitude[0] = 0.5 * stroke;
-  s.amplitude[1] = s.amplitude[2] = 0;
   s.frequency = 1 / s.period;
-  s.phase = 0;
+  r.read(m + "order", g);
+  if (s.order == 2) {  // Madsen's second harmonic, relative to the first's amplitude
+    const double ursell = s.wave_height * w.L * w.L / (s.water_depth * s.water_depth * s.water_depth);
+    if (ursell > madsen_ursell_limit)
+      r.fail(m + "order", fmt::format("the second-order correction holds for Ursell numbers H L^2 / h^3 below 8 pi^2 / 3 = {:.3g}; "
+                                      "this wave's is {:.3g} (a cnoidal wave: use order = 1 or a smaller height)",
+                                      madsen_ursell_limit, ursell));
+    const double w1 = 2 * std::numbers::pi / s.period, x2 = piston_second_order_amplitude(s.wave_height, s.water_depth, w.kh);
+    s.harmonics = {{1, w1, 0}, {x2 / s.amplitude[0], 2 * w1, 0}};
+    r.derived(m + "second_harmonic", fmt::format("{:.6g}", x2));
+  }
   record_wave(r, m, w, stroke);
+}
+
+// A solitary wave maker (Goring 1978, "Tsunamis: the propagation of long waves onto a shelf",
+// Caltech report KH-R-38, ch. 3): the piston follows dX/dt = c eta(X, t) / (h + eta(X, t)), the
+// wave's own depth-averaged velocity at the paddle, eta = H sech^2 K (c (t - t_c) - X),
+// K = sqrt(3 H / (4 h^3)), c = sqrt(g (h + H)); over the duration T = 2 (3.8 + H / h) / (K c),
+// the crest meeting the paddle at its mid-stroke at t_c = start + T / 2; the total stroke is
+// about 2 H / (K h) = sqrt(16 H h / 3). Integrated here (fourth-order Runge-Kutta, 4000 steps) into the path spline.
+void read_solitary_wave(Reader& r, const CaseSpec& c, std::size_t i, GeometryBlock& g) {
+  const std::string m = fmt::format("geometry[{}].motion.", i);
+  MotionSpec& s = g.motion;
+  r.need(m + "wave_height", g);
+  r.need(m + "water_depth", g);
+  r.read(m + "start", g);
+  const double g_abs = gravity_magnitude(c);
+  if (!(g_abs > 0)) r.fail(m + "type", "a wave maker needs gravity (physics.gravity): water waves are gravity waves");
+  if (std::abs(c.gravity[0]) > 1e-12 * g_abs) r.fail(m + "type", "the piston moves along x: gravity must have no x component");
+  const double H = s.wave_height, h = s.water_depth;
+  if (H > 0.6 * h)
+    r.fail(m + "wave_height", fmt::format("{:g} m is more than 0.6 of the depth {:g} m: Goring's paddle path is a first-order "
+                                          "(KdV) solitary wave, and one of H/h above about 0.78 breaks", H, h));
+  const double K = std::sqrt(3 * H / (4 * h * h * h)), cel = std::sqrt(g_abs * (h + H));
+  const double T = 2 * (3.8 + H / h) / (K * cel), tc = s.start + 0.5 * T, half = H / (K * h);
+  auto rate = [&](double t, double X) {  // X from the start; the crest meets the paddle's mid-stroke at t_c
+    const double ch = std::cosh(K * (cel * (t - tc) - (X - half))), eta = H / (ch * ch);
+    return cel * eta / (h + eta);
+  };
+  const int steps = 4000;
+  const double dt = T / steps;
+  std::vector<double> ts{s.start}, xs{0.0};
+  double X = 0;
+  for (int k = 0; k < steps; ++k) {
+    const double t = s.start + k * dt;
+    const double k1 = rate(t, X), k2 = rate(t + 0.5 * dt, X + 0.5 * dt * k1), k3 = rate(t + 0.5 * dt, X + 0.5 * dt * k2),
+                 k4 = rate(t + dt, X + dt * k3);
+    X += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    ts.push_back(s.start + (k + 1) * dt);
+    xs.push_back(X);
+  }
+  s.path[0] = PathSpline(std::move(ts), std::move(xs));
+  r.derived(m + "stroke", fmt::format("{:.6g}", X));
+  r.derived(m + "duration", fmt::format("{:.6g}", T));
+  r.derived(m + "celerity", fmt::format("{:.6g}", cel));
+}
+
+// The path of a file a case names: as given when absolute, else beside the case file.
+std::string file_beside_case(const CaseSpec& c, const std::string& given) {
+  namespace fs = std::filesystem;
+  const fs::path file = fs::path(given).is_absolute() ? fs::path(given) : fs::path(c.file).parent_path() / given;
+  return file.lexically_normal().string();
+}
+
+void read_rotation_axis(Reader& r, const CaseSpec& c, const std::string& m, MotionSpec& s);
+
+// A table motion: the path and the angle from columns of a CSV file (io/csv_table.hpp), as natural
+// cubic splines of time; the block is written where the first row puts it.
+void read_table_motion(Reader& r, const CaseSpec& c, std::size_t i, GeometryBlock& g) {
+  const std::string m = fmt::format("geometry[{}].motion.", i);
+  MotionSpec& s = g.motion;
+  r.need(m + "file", g);
+  r.need(m + "time", g);
+  s.file = file_beside_case(c, s.file);
+  CsvTable t;
+  try {
+    t = read_csv_table(s.file);
+  } catch (const CsvTableError& e) {
+    r.fail(m + "file", e.what());
+    return;
+  }
+  auto column = [&](const std::string& key, const std::string& name) -> const std::vector<double>& {
+    try {
+      return t.columns[t.column(name)];
+    } catch (const CsvTableError& e) {
+      r.fail(m + key, e.what());
+      return t.columns.front();
+    }
+  };
+  r.read(m + "time_shift", g);
+  r.read(m + "scale", g);
+  std::vector<double> times = column("time", s.time_column);
+  for (double& x : times) x += s.time_shift;
+  auto scaled = [&](const std::vector<double>& v) {
+    std::vector<double> out(v);
+    for (double& x : out) x *= s.scale;
+    return out;
+  };
+  if (times.size() < 2) r.fail(m + "file", fmt::format("{}: a motion needs at least two rows", s.file));
+  for (std::size_t k = 1; k < times.size(); ++k)
+    if (!(times[k] > times[k - 1]))
+      r.fail(m + "time", fmt::format("{}:{}: the time {} does not increase (the row before has {})", s.file, t.lines[k],
+                                     times[k], times[k - 1]));
+  bool any = false;
+  for (int d = 0; d < c.dim; ++d) {
+    const std::string axis(1, "xyz"[d]);
+    if (!r.has(m + axis)) continue;
+    r.read(m + axis, g);
+    s.path[d] = PathSpline(times, scaled(column(axis, s.path_column[d])));
+    any = true;
+  }
+  if (c.dim == 2 && r.has(m + "z")) r.fail(m + "z", "a 2-D block moves in x and y");
+  if (r.has(m + "theta") && r.has(m + "stroke")) r.fail(m + "stroke", "give the angle as theta or as stroke, not both");
+  if (r.has(m + "theta") || r.has(m + "stroke")) {
+    read_rotation_axis(r, c, m, s);
+    std::vector<double> theta;
+    if (r.has(m + "theta")) {
+      r.read(m + "theta", g);
+      for (double a : scaled(column("theta", s.angle_column))) theta.push_back(a * std::numbers::pi / 180);
+    } else {
+      // A stroke along +x of the point stroke_height above the hinge: theta = asin(stroke / r) / ((axis x up) . x),
+      // up against gravity along the last axis (2-D: theta = -asin(stroke / r), the flap turning clockwise).
+      r.read(m + "stroke", g);
+      r.need(m + "stroke_height", g);
+      const double len = std::sqrt(s.axis[0] * s.axis[0] + s.axis[1] * s.axis[1] + s.axis[2] * s.axis[2]);
+      const double sense = c.dim == 2 ? -1.0 : s.axis[1] / len;  // (k x e_z) . e_x = k_y; 2-D: (e_z x e_y) . e_x = -1
+      if (std::fabs(sense) < 0.999)
+        r.fail(m + "axis", "a stroke turns a flap hinged across the flume: the axis must lie along y (the stroke along x, up along z)");
+      const std::vector<double> st = scaled(column("stroke", s.stroke_column));
+      for (std::size_t k = 0; k < st.size(); ++k) {
+        if (!(std::fabs(st[k]) < s.stroke_height))
+          r.fail(m + "stroke", fmt::format("{}:{}: a stroke of {} m does not fit a flap whose stroke is measured {} m from the "
+                                           "hinge (stroke_height)", s.file, t.lines[k], st[k], s.stroke_height));
+        theta.push_back(std::asin(st[k] / s.stroke_height) / (sense > 0 ? 1.0 : -1.0));
+      }
+    }
+    s.turn = PathSpline(times, std::move(theta));
+    any = true;
+  } else if (r.has(m + "stroke_height")) {
+    r.fail(m + "stroke_height", "applies with stroke (a flap's stroke column)");
+  }
+  if (!any) r.fail(m + "file", "the motion names no column to follow: give x, y (, z) for displacements, theta or stroke for an angle");
+  r.derived(m + "rows", fmt::format("{}", times.size()));
+  r.derived(m + "duration", fmt::format("{:.6g} .. {:.6g} s", times.front(), times.back()));
+  r.derived(m + "digest", fmt::format("{:016x}", t.digest));
 }
 
 // A rotation about an axis through a point (rotation, flap_wave): the point, and in 3-D the axis.
@@ -591,8 +803,19 @@ void read_flap_wave(Reader& r, const CaseSpec& c, std::size_t i, GeometryBlock& 
   const std::string m = fmt::format("geometry[{}].motion.", i);
   MotionSpec& s = g.motion;
   read_rotation_axis(r, c, m, s);
-  const TargetWave w = read_target_wave(r, c, g, m);
   r.read(m + "hinge_height", g);
+  if (r.has(m + "spectrum")) {  // irregular: the harmonics carry the angle (rad), linear in the stroke
+    r.need(m + "water_depth", g);
+    if (!(s.hinge_height < s.water_depth)) r.fail(m + "hinge_height", "must lie below the still-water level (less than water_depth)");
+    const double h = s.water_depth, d = s.hinge_height;
+    s.harmonics = spectrum_harmonics(r, c, g, m, [&](double kh) {  // H/S (h - d): the wave's amplitude over the angle's
+      return hinged_flap_height_over_stroke(kh, kh * d / h) * (h - d);
+    });
+    s.angle = 1;
+    s.phase = 0;
+    return;
+  }
+  const TargetWave w = read_target_wave(r, c, g, m);
   if (!(s.hinge_height < s.water_depth)) r.fail(m + "hinge_height", "must lie below the still-water level (less than water_depth)");
   const double stroke = s.wave_height / hinged_flap_height_over_stroke(w.kh, w.k * s.hinge_height);
   s.angle = std::atan(0.5 * stroke / (s.water_depth - s.hinge_height));
@@ -635,10 +858,7 @@ void read_geometry(Reader& r, CaseSpec& c) {
       r.read(p + "repair", g);
       copy3(r.reals_or(p + "rotate", {0, 0, 0}), g.mesh_transform.rotate_deg);
       copy3(r.reals_or(p + "translate", {0, 0, 0}), g.mesh_transform.translate);
-      const std::string given = g.mesh_file;
-      namespace fs = std::filesystem;
-      const fs::path file = fs::path(given).is_absolute() ? fs::path(given) : fs::path(c.file).parent_path() / given;
-      g.mesh_file = file.lexically_normal().string();
+      g.mesh_file = file_beside_case(c, g.mesh_file);
       try {
         g.mesh = TriangleMesh::load(g.mesh_file, g.mesh_transform, g.mesh_repair);
       } catch (const MeshError& e) {
@@ -651,9 +871,7 @@ void read_geometry(Reader& r, CaseSpec& c) {
       allowed.insert({"file", "scale", "rotate", "translate", "repair"});
     } else if (shape == "heightmap") {
       r.need(p + "file", g);
-      namespace fs = std::filesystem;
-      const fs::path file = fs::path(g.mesh_file).is_absolute() ? fs::path(g.mesh_file) : fs::path(c.file).parent_path() / g.mesh_file;
-      g.mesh_file = file.lexically_normal().string();
+      g.mesh_file = file_beside_case(c, g.mesh_file);
       try {
         g.heights = HeightMap::load(g.mesh_file, c.dim);
       } catch (const HeightMapError& e) {
@@ -762,14 +980,22 @@ void read_geometry(Reader& r, CaseSpec& c) {
         r.read(m + "phase", g);
       }
       if (type == "flap_wave") read_flap_wave(r, c, i, g);
-      if (type != "none") r.read(m + "start", g);
+      if (type == "solitary_wave") read_solitary_wave(r, c, i, g);
+      if (type == "table") read_table_motion(r, c, i, g);
+      if (type != "none" && type != "table" && type != "solitary_wave") r.read(m + "start", g);
       const std::set<std::string> keys_of_type =
           (type == "linear" || type == "sliding") ? std::set<std::string>{"type", "velocity", "start"}
           : type == "sinusoidal"  ? std::set<std::string>{"type", "amplitude", "frequency", "phase", "start"}
-          : type == "piston_wave" ? std::set<std::string>{"type", "wave_height", "period", "water_depth", "ramp", "start"}
+          : type == "piston_wave" ? std::set<std::string>{"type", "wave_height", "period", "water_depth", "ramp", "start", "order",
+                                                          "spectrum", "significant_height", "peak_period", "gamma", "seed",
+                                                          "components"}
           : type == "rotation"    ? std::set<std::string>{"type", "center", "axis", "angle", "frequency", "phase", "start"}
           : type == "flap_wave"   ? std::set<std::string>{"type", "center", "axis", "wave_height", "period", "water_depth",
-                                                          "hinge_height", "ramp", "start"}
+                                                          "hinge_height", "ramp", "start", "spectrum", "significant_height",
+                                                          "peak_period", "gamma", "seed", "components"}
+          : type == "solitary_wave" ? std::set<std::string>{"type", "wave_height", "water_depth", "start"}
+          : type == "table" ? std::set<std::string>{"type", "file", "time", "x", "y", "z", "theta", "stroke", "stroke_height",
+                                                    "center", "axis", "time_shift", "scale"}
                                   : std::set<std::string>{"type"};
       if (const toml::node* mt = r.node(p + "motion"); mt && mt->is_table())
         for (auto&& [k, v] : *mt->as_table())

@@ -488,8 +488,11 @@ std::vector<KeySpec> make_schema() {
                           "`period` in `water_depth`, by first-order theory, its amplitude ramped up over `ramp`), `rotation` "
                           "(theta(t) = angle [sin(2 pi f (t - t0) + phase) - sin(phase)] about `axis` through `center`) or "
                           "`flap_wave` (a flap wave maker hinged at `center`, `hinge_height` above the bed: the rotation "
-                          "whose stroke at the still-water level makes the regular wave, by first-order theory)."),
-                      {"none", "linear", "sinusoidal", "sliding", "piston_wave", "rotation", "flap_wave"}), std::string("none")), {MotionKind::None, MotionKind::Linear, MotionKind::Sinusoidal, MotionKind::Sliding, MotionKind::PistonWave, MotionKind::Rotation, MotionKind::FlapWave}, [](GeometryBlock& t) -> auto& { return t.motion.kind; }));
+                          "whose stroke at the still-water level makes the regular wave, by first-order theory), "
+                          "`solitary_wave` (a piston on Goring's path for a solitary wave of `wave_height` in "
+                          "`water_depth`) or `table` (a path and an angle from a CSV time series: `file`, `time`, "
+                          "`x`, `y`, `z`, `theta` or `stroke`)."),
+                      {"none", "linear", "sinusoidal", "sliding", "piston_wave", "rotation", "flap_wave", "solitary_wave", "table"}), std::string("none")), {MotionKind::None, MotionKind::Linear, MotionKind::Sinusoidal, MotionKind::Sliding, MotionKind::PistonWave, MotionKind::Rotation, MotionKind::FlapWave, MotionKind::SolitaryWave, MotionKind::Table}, [](GeometryBlock& t) -> auto& { return t.motion.kind; }));
   s.push_back(per_dim(key("geometry[].motion.center", VT::RealArray, "", "m", "Rotation and flap wave: a point of the axis (the hinge).")));
   s.push_back(per_dim(key("geometry[].motion.axis", VT::RealArray, "[0, 0, 1] (2-D: z)", "-",
                   "Rotation and flap wave, 3-D: the axis' direction (right-handed: a positive angle turns counter-clockwise "
@@ -521,6 +524,68 @@ std::vector<KeySpec> make_schema() {
                   "(a half-cosine ramp: no jump in the paddle's velocity or acceleration).")), 1e6),
                   [](GeometryBlock& t) -> auto& { return t.motion.ramp; }));
   s.push_back(lands_at<GeometryBlock>(defaults_to(nonnegative(key("geometry[].motion.start", VT::Real, "", "s", "Time t0 at which the motion starts.")), 0.0), [](GeometryBlock& t) -> auto& { return t.motion.start; }));
+  s.push_back(lands_at<GeometryBlock>(defaults_to(range(key("geometry[].motion.order", VT::Integer, "", "-",
+                  "Piston wave maker: 1 (first-order theory) or 2 (the stroke's second harmonic of Madsen 1971, which "
+                  "cancels the free second-harmonic wave a sinusoidal stroke also makes; refused above the Ursell "
+                  "number H L^2 / h^3 = 8 pi^2 / 3)."), 1, 2), 1LL),
+                  [](GeometryBlock& t) -> auto& { return t.motion.order; }));
+  s.push_back(one_of_at<GeometryBlock>(choices(key("geometry[].motion.spectrum", VT::String, "", "",
+                          "Piston and flap wave makers: irregular waves from this spectrum in place of a regular wave: "
+                          "`jonswap` or `pierson_moskowitz`, of `significant_height` and `peak_period`, as `components` "
+                          "harmonics over 0.5 to 3 times the peak frequency with random phases from `seed`, each given "
+                          "its stroke by the paddle's first-order transfer function."),
+                      {"jonswap", "pierson_moskowitz"}), {WaveSpectrum::Jonswap, WaveSpectrum::PiersonMoskowitz},
+                      [](GeometryBlock& t) -> auto& { return t.motion.spectrum; }));
+  s.push_back(lands_at<GeometryBlock>(at_most(positive(key("geometry[].motion.significant_height", VT::Real, "", "m",
+                  "Irregular waves: the significant wave height Hs = 4 sqrt(m0).")), 1e3),
+                  [](GeometryBlock& t) -> auto& { return t.motion.significant_height; }));
+  s.push_back(lands_at<GeometryBlock>(at_most(positive(key("geometry[].motion.peak_period", VT::Real, "", "s",
+                  "Irregular waves: the spectrum's peak period Tp.")), 1e4),
+                  [](GeometryBlock& t) -> auto& { return t.motion.peak_period; }));
+  s.push_back(lands_at<GeometryBlock>(range(key("geometry[].motion.gamma", VT::Real, "3.3 (jonswap)", "-",
+                  "JONSWAP: the peak enhancement factor (1: Pierson-Moskowitz)."), 1, 20),
+                  [](GeometryBlock& t) -> auto& { return t.motion.gamma; }));
+  s.push_back(lands_at<GeometryBlock>(defaults_to(range(key("geometry[].motion.seed", VT::Integer, "", "-",
+                  "Irregular waves: the seed of the random phases (the same series on every machine)."), 0, 2147483647), 1LL),
+                  [](GeometryBlock& t) -> auto& { return t.motion.seed; }));
+  s.push_back(lands_at<GeometryBlock>(defaults_to(range(key("geometry[].motion.components", VT::Integer, "", "-",
+                  "Irregular waves: the number of harmonics (the series repeats after components / (2.5 fp) s)."), 16, 20000), 200LL),
+                  [](GeometryBlock& t) -> auto& { return t.motion.components; }));
+  s.push_back(lands_at<GeometryBlock>(key("geometry[].motion.file", VT::String, "", "",
+                  "Table motion: a CSV file (beside the case file when relative) of samples over time, with a header "
+                  "row naming its columns; '#' lines are comments. The block follows natural cubic splines through "
+                  "the samples (continuous velocity and acceleration), from where it is written at the first row's "
+                  "time, at rest before the first row and after the last."),
+                  [](GeometryBlock& t) -> auto& { return t.motion.file; }));
+  s.push_back(lands_at<GeometryBlock>(key("geometry[].motion.time", VT::String, "", "",
+                  "Table motion: the header of the time column (s)."),
+                  [](GeometryBlock& t) -> auto& { return t.motion.time_column; }));
+  s.push_back(lands_at<GeometryBlock>(key("geometry[].motion.x", VT::String, "", "",
+                  "Table motion: the header of the column of x positions (m); the block moves by their change from the first row."),
+                  [](GeometryBlock& t) -> auto& { return t.motion.path_column[0]; }));
+  s.push_back(lands_at<GeometryBlock>(key("geometry[].motion.y", VT::String, "", "", "Table motion: the column of y positions (m)."),
+                  [](GeometryBlock& t) -> auto& { return t.motion.path_column[1]; }));
+  s.push_back(lands_at<GeometryBlock>(key("geometry[].motion.z", VT::String, "", "", "Table motion, 3-D: the column of z positions (m)."),
+                  [](GeometryBlock& t) -> auto& { return t.motion.path_column[2]; }));
+  s.push_back(lands_at<GeometryBlock>(key("geometry[].motion.theta", VT::String, "", "",
+                  "Table motion: the column of angles (degrees) about `axis` through `center`, the centre carried by the "
+                  "x, y, z path."),
+                  [](GeometryBlock& t) -> auto& { return t.motion.angle_column; }));
+  s.push_back(lands_at<GeometryBlock>(key("geometry[].motion.stroke", VT::String, "", "",
+                  "Table motion of a flap: the column of its stroke (m), the displacement of the point `stroke_height` "
+                  "from the hinge; the angle is asin(stroke / stroke_height)."),
+                  [](GeometryBlock& t) -> auto& { return t.motion.stroke_column; }));
+  s.push_back(lands_at<GeometryBlock>(defaults_to(range(key("geometry[].motion.time_shift", VT::Real, "", "s",
+                  "Table motion: added to the table's times (a row at time t acts at t + time_shift): a measured "
+                  "series whose paddle starts late starts the run sooner."), -1e6, 1e6), 0.0),
+                  [](GeometryBlock& t) -> auto& { return t.motion.time_shift; }));
+  s.push_back(lands_at<GeometryBlock>(defaults_to(range(key("geometry[].motion.scale", VT::Real, "", "-",
+                  "Table motion: multiplies the x, y, z, theta and stroke columns (a unit, or -1 for a series measured "
+                  "the other way)."), -1e6, 1e6), 1.0),
+                  [](GeometryBlock& t) -> auto& { return t.motion.scale; }));
+  s.push_back(lands_at<GeometryBlock>(at_most(positive(key("geometry[].motion.stroke_height", VT::Real, "", "m",
+                  "Table motion of a flap: how far from the hinge the stroke column is measured.")), 1e4),
+                  [](GeometryBlock& t) -> auto& { return t.motion.stroke_height; }));
   s.push_back(lands_at<GeometryBlock>(range(key("geometry[].body.density", VT::Real, "", "kg/m^3",
                   "Wall blocks: a floating body of this density (solid blocks): its mass is the density times the "
                   "volume of its particles (count x dp^D); it moves as a rigid body under the fluid's force and "
