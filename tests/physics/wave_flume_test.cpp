@@ -100,3 +100,48 @@ TEST(WaveFlume, FlapMakesTheTargetWave) {
   if (SEICHE_UNDER_SANITIZER) GTEST_SKIP() << "a long run; its code is under the sanitizers in WaveTheory.*";
   regular_wave_at_the_gauge("cases/flap_flume_2d.toml", 8.5);
 }
+
+TEST(WaveFlume, SolitaryWaveKeepsItsHeightAndCelerity) {
+  // Goring's paddle (motion.type = "solitary_wave") in the flume of cases/wave_flume_2d.toml at
+  // h/dp = 10: a solitary wave of H = 0.08 m in h = 0.4 m (H/dp = 2). Its crest at gauges 2 and
+  // 4 m from the paddle: the height within 15 % of H, the front's speed between them within 5 % of
+  // c = sqrt(g (h + H)) = 2.17 m/s. About 5 s in the release build.
+  if (SEICHE_UNDER_SANITIZER) GTEST_SKIP() << "a long run; its code is under the sanitizers in WaveMakers.*";
+  const CaseSpec c = edited_case(source("cases/wave_flume_2d.toml"),
+                                 {{"dp = 0.02 ", "dp = 0.04 "},
+                                  {"end_time = 9.5", "end_time = 4.6"},
+                                  {"{ type = \"piston_wave\", wave_height = 0.04, period = 1.5, water_depth = 0.4 }",
+                                   "{ type = \"solitary_wave\", wave_height = 0.08, water_depth = 0.4 }"}});
+  RunOptions opt;
+  opt.log = nullptr;
+  opt.write_outputs = false;
+  opt.threads = 2;
+  Simulation<2> sim(c, opt);
+  const double H = 0.08, depth = 0.4, x1 = 2.0, x2 = 4.0;
+  const Vec<2> up{real(0), real(1)};
+  // The crest's height, and the time its front rises through H/2 (interpolated between samples).
+  double crest[2] = {-1, -1}, front[2] = {-1, -1}, last[2] = {0, 0}, t_last = 0;
+  for (double next = 1.0; next <= c.end_time; next += 0.01) {
+    while (sim.state().time < next) sim.step();
+    const double t = sim.state().time;
+    int k = 0;
+    for (double x : {x1, x2}) {
+      const double eta = with_kernel<2>(c.kernel, static_cast<real>(c.h), [&](const auto& kern) {
+        return probe_level(sim.cells(), sim.particles(), kern, Vec<2>{real(x), real(0.2)}, up, static_cast<real>(c.dp), 0.0);
+      }) - depth;
+      crest[k] = std::max(crest[k], eta);
+      if (front[k] < 0 && eta >= H / 2 && last[k] < H / 2) front[k] = t_last + (t - t_last) * (H / 2 - last[k]) / (eta - last[k]);
+      last[k] = eta;
+      ++k;
+    }
+    t_last = t;
+  }
+  ASSERT_GT(front[0], 0) << "no wave at the first gauge";
+  ASSERT_GT(front[1], 0) << "no wave at the second gauge";
+  const double speed = (x2 - x1) / (front[1] - front[0]), celerity = std::sqrt(9.81 * (depth + H));
+  std::printf("solitary wave: crest %.4f m at x = 2 m, %.4f m at x = 4 m; its front (H/2) at t = %.3f and %.3f s: speed "
+              "%.3f m/s, sqrt(g (h + H)) = %.3f m/s\n", crest[0], crest[1], front[0], front[1], speed, celerity);
+  EXPECT_NEAR(crest[0], H, 0.15 * H);
+  EXPECT_NEAR(crest[1], H, 0.15 * H);
+  EXPECT_NEAR(speed, celerity, 0.05 * celerity);
+}
