@@ -95,3 +95,14 @@ TEST(Restart, SameStateAsUninterruptedFloatingBody) {
   ASSERT_TRUE(c.geometry[2].body.floating);
   restart_matches(c, "floating_body");
 }
+
+TEST(Restart, SameStateAsUninterruptedAbsorbingPaddle) {
+  // The absorbing paddle's correction (its displacement so far) is in the checkpoint.
+  const CaseSpec c = edited_case(source("cases/wave_flume_2d.toml"),
+                                 {{"dp = 0.02 ", "dp = 0.04 "},
+                                  {"water_depth = 0.4 }", "water_depth = 0.4, ramp = 0.2, absorption = true }"},
+                                  {"frame_interval = 0.1", "frame_interval = 0.01"},
+                                  {"[probes]\ninterval = 0.01", "[probes]\ninterval = 0.002"}});
+  ASSERT_TRUE(c.geometry[1].motion.absorbing);
+  restart_matches(c, "absorbing_paddle");
+}

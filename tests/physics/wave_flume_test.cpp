@@ -9,12 +9,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
+#include <numbers>
 #include <string>
 #include <vector>
 
 #include "../common/sanitizers.hpp"
 #include "physics_util.hpp"
+#include "seiche/boundaries/wave_theory.hpp"
 #include "seiche/io/probes.hpp"
 #include "seiche/run/simulation.hpp"
 
@@ -144,4 +147,84 @@ TEST(WaveFlume, SolitaryWaveKeepsItsHeightAndCelerity) {
   EXPECT_NEAR(crest[0], H, 0.15 * H);
   EXPECT_NEAR(crest[1], H, 0.15 * H);
   EXPECT_NEAR(speed, celerity, 0.05 * celerity);
+}
+
+namespace {
+
+// The incident and reflected wave heights of a regular wave (period T, wave number k) from level
+// series at three or more gauges, by the least squares of Mansard & Funke (1980): each gauge's
+// Fourier coefficient at omega over whole periods, c_p = A_I exp(-i k x_p) + A_R exp(i k x_p).
+std::pair<double, double> incident_and_reflected(const std::vector<double>& t, const std::vector<std::vector<double>>& eta,
+                                                 const std::vector<double>& x, double T, double k) {
+  using C = std::complex<double>;
+  const double w = 2 * std::numbers::pi / T;
+  const double n_periods = std::floor((t.back() - t.front()) / T);
+  std::vector<C> c(x.size());
+  for (std::size_t p = 0; p < x.size(); ++p) {
+    double n = 0;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (t[i] < t.front() + n_periods * T) {
+        c[p] += eta[p][i] * std::exp(C(0, -w * t[i]));
+        n += 1;
+      }
+    c[p] *= 2 / n;
+  }
+  // Normal equations of the 2 unknowns.
+  C a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;
+  for (std::size_t p = 0; p < x.size(); ++p) {
+    const C e1 = std::exp(C(0, -k * x[p])), e2 = std::exp(C(0, k * x[p]));
+    a11 += std::conj(e1) * e1, a12 += std::conj(e1) * e2, a22 += std::conj(e2) * e2;
+    b1 += std::conj(e1) * c[p], b2 += std::conj(e2) * c[p];
+  }
+  const C det = a11 * a22 - a12 * std::conj(a12);
+  const C AI = (b1 * a22 - a12 * b2) / det, AR = (a11 * b2 - std::conj(a12) * b1) / det;
+  return {2 * std::abs(AI), 2 * std::abs(AR)};
+}
+
+// The flume of cases/wave_flume_2d.toml cut to 4 m, at h/dp = 10, without its damping zone (the
+// end wall reflects everything), the paddle absorbing or not: the incident and reflected heights
+// at the reflection gauges R1-R3 over t = 9 to 15 s, after the end wall's reflection has come
+// back to the paddle.
+std::pair<double, double> closed_flume(bool absorbing) {
+  const std::string motion = "{ type = \"piston_wave\", wave_height = 0.04, period = 1.5, water_depth = 0.4 }";
+  std::string with = motion;
+  if (absorbing) with.replace(with.size() - 2, 2, ", absorption = true }");
+  const CaseSpec c = edited_case(source("cases/wave_flume_2d.toml"),
+                                 {{"dp = 0.02 ", "dp = 0.04 "},
+                                  {"end_time = 9.5", "end_time = 15.0"},
+                                  {"max = [8.0, 0.8]", "max = [4.0, 0.8]"},
+                                  {"max = [8.0, 0.4]", "max = [4.0, 0.4]"},
+                                  {"min = [5.4, -0.1]\nmax = [8.0, 0.9]\nstrength = 10.0", "min = [3.9, -0.1]\nmax = [4.0, 0.9]\nstrength = 1e-9"},
+                                  {motion, with}});
+  RunOptions opt;
+  opt.log = nullptr;
+  opt.write_outputs = false;
+  opt.threads = 2;
+  Simulation<2> sim(c, opt);
+  const std::vector<double> x = {2.0, 2.26, 2.65};
+  const Vec<2> up{real(0), real(1)};
+  std::vector<double> t;
+  std::vector<std::vector<double>> eta(x.size());
+  for (double next = 9.0; next <= c.end_time; next += 0.02) {
+    while (sim.state().time < next) sim.step();
+    t.push_back(sim.state().time);
+    for (std::size_t p = 0; p < x.size(); ++p)
+      eta[p].push_back(with_kernel<2>(c.kernel, static_cast<real>(c.h), [&](const auto& kern) {
+        return probe_level(sim.cells(), sim.particles(), kern, Vec<2>{real(x[p]), real(0.2)}, up, static_cast<real>(c.dp), 0.0);
+      }) - 0.4);
+  }
+  return incident_and_reflected(t, eta, x, 1.5, wave_number(2 * std::numbers::pi / 1.5, 0.4, 9.81));
+}
+
+}  // namespace
+
+TEST(WaveFlume, AbsorbingPaddleKeepsTheIncidentWave) {
+  // Two runs of 15 s of a 4 m flume, about 20 s in the release build.
+  if (SEICHE_UNDER_SANITIZER) GTEST_SKIP() << "a long run; its code is under the sanitizers in WaveMakers.*";
+  const auto [hi_on, hr_on] = closed_flume(true);
+  const auto [hi_off, hr_off] = closed_flume(false);
+  std::printf("closed 4 m flume, t = 9 .. 15 s: absorbing paddle incident %.4f m, reflected %.4f m; plain paddle incident "
+              "%.4f m, reflected %.4f m (target 0.04 m)\n", hi_on, hr_on, hi_off, hr_off);
+  EXPECT_NEAR(hi_on, 0.04, 0.15 * 0.04) << "the paddle absorbs the returning wave and still makes its own";
+  EXPECT_GT(hi_off, 1.3 * 0.04) << "without absorption the wave the end wall returns is sent back again: it builds up";
 }

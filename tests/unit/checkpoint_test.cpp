@@ -219,9 +219,9 @@ TEST(Checkpoint, RefusesValuesNoRunHolds) {
   // A count of frames the file cannot hold is refused before anything is allocated.
   EXPECT_NE(read(rewritten(path, [&](std::string& d) {
               const std::uint64_t huge = std::uint64_t(1) << 60;
-              // time, step, rates flag, limits, removed, next id and the three masses, the bodies' count (no
-              // values), frame index, next times
-              const std::size_t frames_at = time_at + 8 + 8 + 1 + 2 * sizeof(real) + 8 + 4 * 8 + 8 + 8 + 3 * 8;
+              // time, step, rates flag, limits, removed, next id and the three masses, the bodies' and the
+              // paddles' counts (no values), frame index, next times
+              const std::size_t frames_at = time_at + 8 + 8 + 1 + 2 * sizeof(real) + 8 + 4 * 8 + 8 + 8 + 8 + 3 * 8;
               std::memcpy(d.data() + frames_at, &huge, sizeof huge);
             })).find("more than the file holds"), std::string::npos);
   fs::remove_all(dir);

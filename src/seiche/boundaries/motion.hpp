@@ -25,9 +25,11 @@ namespace seiche {
 enum class MotionKind { None, Linear, Sinusoidal, Sliding, PistonWave, Rotation, FlapWave, Table, SolitaryWave };
 enum class WaveSpectrum { None, Jonswap, PiersonMoskowitz };
 
-// One component w [sin(omega tau + phase) - sin(phase)] of an oscillating motion's signal.
+// One component w [sin(omega tau + phase) - sin(phase)] of an oscillating motion's signal, and
+// (wave makers) the amplitude of the free-surface elevation level cos(omega tau + phase) it makes
+// at the paddle by the theory that set its weight (the target of active absorption).
 struct Harmonic {
-  double weight = 1, omega = 0, phase = 0;
+  double weight = 1, omega = 0, phase = 0, level = 0;
   bool operator==(const Harmonic&) const = default;
 };
 
@@ -52,6 +54,8 @@ struct MotionSpec {
   std::string file, time_column, path_column[3], angle_column, stroke_column;  // table: the CSV and its columns
   double stroke_height = 0;         // table: the stroke column is a displacement this far from the centre, m
   double time_shift = 0, scale = 1;  // table: a row at time t acts at t + time_shift; its columns times scale
+  bool absorbing = false;           // piston wave: active absorption (boundaries/absorbing_paddle.hpp)
+  double absorb_gauge[3] = {0, 0, 0};  // the level gauge of the absorption at rest (m; it moves with the paddle)
   // Derived by the reader:
   std::vector<Harmonic> harmonics;  // the signal's components; empty: one, {1, 2 pi frequency, phase}
   PathSpline path[3];              // table, solitary wave: the displacement along x, y, z (m); empty: none
@@ -63,6 +67,9 @@ struct MotionSpec {
 template <int D>
 struct Motion {
   MotionSpec s;
+  // Active absorption: a displacement along x added to the motion's, corr_x at corr_t0 changing
+  // at corr_v (set before each step, boundaries/absorbing_paddle.hpp).
+  double corr_t0 = 0, corr_x = 0, corr_v = 0;
 
   bool moving() const { return s.kind != MotionKind::None; }
 
@@ -105,6 +112,18 @@ struct Motion {
     if (k == 1) return r * f1 + dr * f0;
     return r * f2 + 2 * dr * f1 + ddr * f0;
   }
+  // Wave makers: the free surface the theory expects at the paddle, r(tau) sum_h level_h
+  // cos(omega_h tau + phi_h) (m above the still water).
+  double target_level(double t) const {
+    const double tau = t - s.start;
+    if (tau <= 0) return 0;
+    double r, dr, ddr;
+    ramp_of(tau, r, dr, ddr);
+    double eta = 0;
+    if (s.harmonics.empty()) eta = 0.5 * s.wave_height * std::cos(2 * std::numbers::pi * s.frequency * tau + s.phase);
+    for (const Harmonic& h : s.harmonics) eta += h.level * std::cos(h.omega * tau + h.phase);
+    return r * eta;
+  }
   // A table's spline relative to its first sample (the block is written where that puts it).
   static double table_value(const PathSpline& c, double t, int k) {
     if (c.empty()) return 0;
@@ -122,6 +141,11 @@ struct Motion {
 
   // The translation's k-th time derivative (k = 0: the displacement from the initial position).
   Vec<D, double> translation(double t, int k) const {
+    Vec<D, double> d = own_translation(t, k);
+    if (s.absorbing) d[0] += k == 0 ? corr_x + corr_v * (t - corr_t0) : k == 1 ? corr_v : 0.0;
+    return d;
+  }
+  Vec<D, double> own_translation(double t, int k) const {
     Vec<D, double> d = Vec<D, double>::zero();
     const double tau = t - s.start;
     if (tabulated()) {

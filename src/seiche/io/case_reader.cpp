@@ -610,7 +610,7 @@ std::vector<Harmonic> spectrum_harmonics(Reader& r, const CaseSpec& c, GeometryB
     const double kh = wave_number(w, s.water_depth, g_abs) * s.water_depth;
     const double phase = 2 * std::numbers::pi * static_cast<double>(random() >> 11) * 0x1.0p-53;
     const double amp = scale * a[static_cast<std::size_t>(j)];
-    out.push_back({amp / height_over_stroke(kh), w, phase});
+    out.push_back({amp / height_over_stroke(kh), w, phase, amp});
     variance += 0.5 * out.back().weight * out.back().weight;
   }
   r.derived(m + "peak_wavelength", fmt::format("{:.6g}", Lp));
@@ -642,10 +642,26 @@ void read_piston_wave(Reader& r, const CaseSpec& c, std::size_t i, GeometryBlock
                                       "this wave's is {:.3g} (a cnoidal wave: use order = 1 or a smaller height)",
                                       madsen_ursell_limit, ursell));
     const double w1 = 2 * std::numbers::pi / s.period, x2 = piston_second_order_amplitude(s.wave_height, s.water_depth, w.kh);
-    s.harmonics = {{1, w1, 0}, {x2 / s.amplitude[0], 2 * w1, 0}};
+    const double sh = std::sinh(w.kh), bound = s.wave_height * s.wave_height * w.k / 16 * std::cosh(w.kh) *
+                                                 (2 + std::cosh(2 * w.kh)) / (sh * sh * sh);  // Stokes' second harmonic
+    s.harmonics = {{1, w1, 0, 0.5 * s.wave_height}, {x2 / s.amplitude[0], 2 * w1, 0, bound}};
     r.derived(m + "second_harmonic", fmt::format("{:.6g}", x2));
   }
   record_wave(r, m, w, stroke);
+}
+
+// Active absorption at a piston (boundaries/absorbing_paddle.hpp): its gauge one kernel support in
+// front of the paddle's wet face (+x), halfway across it in 3-D.
+void read_absorption(Reader& r, const CaseSpec& c, std::size_t i, GeometryBlock& g) {
+  const std::string m = fmt::format("geometry[{}].motion.", i);
+  r.read(m + "absorption", g);
+  if (!g.motion.absorbing) return;
+  if (g.shape != ShapeKind::Box) r.fail(m + "absorption", "an absorbing paddle is a box (its wet face is its +x side)");
+  const double support = kernel_support_factor(c.kernel) * c.h;
+  g.motion.absorb_gauge[0] = g.max[0] + support;
+  if (c.dim == 3) g.motion.absorb_gauge[1] = 0.5 * (g.min[1] + g.max[1]);
+  g.motion.absorb_gauge[c.dim - 1] = g.min[c.dim - 1] + 0.5 * g.motion.water_depth;
+  r.derived(m + "absorption_gauge_x", fmt::format("{:.6g}", g.motion.absorb_gauge[0]));
 }
 
 // A solitary wave maker (Goring 1978, "Tsunamis: the propagation of long waves onto a shelf",
@@ -971,7 +987,10 @@ void read_geometry(Reader& r, CaseSpec& c) {
         r.need(m + "frequency", g);
         r.read(m + "phase", g);
       }
-      if (type == "piston_wave") read_piston_wave(r, c, i, g);
+      if (type == "piston_wave") {
+        read_piston_wave(r, c, i, g);
+        read_absorption(r, c, i, g);
+      }
       if (type == "rotation") {
         read_rotation_axis(r, c, m, g.motion);
         r.need(m + "angle", g);
@@ -986,7 +1005,7 @@ void read_geometry(Reader& r, CaseSpec& c) {
       const std::set<std::string> keys_of_type =
           (type == "linear" || type == "sliding") ? std::set<std::string>{"type", "velocity", "start"}
           : type == "sinusoidal"  ? std::set<std::string>{"type", "amplitude", "frequency", "phase", "start"}
-          : type == "piston_wave" ? std::set<std::string>{"type", "wave_height", "period", "water_depth", "ramp", "start", "order",
+          : type == "piston_wave" ? std::set<std::string>{"type", "wave_height", "period", "water_depth", "ramp", "start", "order", "absorption",
                                                           "spectrum", "significant_height", "peak_period", "gamma", "seed",
                                                           "components"}
           : type == "rotation"    ? std::set<std::string>{"type", "center", "axis", "angle", "frequency", "phase", "start"}

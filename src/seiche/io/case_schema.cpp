@@ -529,6 +529,11 @@ std::vector<KeySpec> make_schema() {
                   "cancels the free second-harmonic wave a sinusoidal stroke also makes; refused above the Ursell "
                   "number H L^2 / h^3 = 8 pi^2 / 3)."), 1, 2), 1LL),
                   [](GeometryBlock& t) -> auto& { return t.motion.order; }));
+  s.push_back(lands_at<GeometryBlock>(defaults_to(key("geometry[].motion.absorption", VT::Boolean, "", "",
+                  "Piston wave maker: active absorption (Schaffer & Klopman 2000, shallow-water form): the paddle adds "
+                  "-sqrt(g/h) (eta - eta_target) to its velocity, eta read one kernel support in front of its wet (+x) "
+                  "face, so that waves reflected back to it are absorbed instead of building up."), false),
+                  [](GeometryBlock& t) -> auto& { return t.motion.absorbing; }));
   s.push_back(one_of_at<GeometryBlock>(choices(key("geometry[].motion.spectrum", VT::String, "", "",
                           "Piston and flap wave makers: irregular waves from this spectrum in place of a regular wave: "
                           "`jonswap` or `pierson_moskowitz`, of `significant_height` and `peak_period`, as `components` "

@@ -19,7 +19,7 @@ namespace seiche {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'E', 'I', 'C', 'H', 'E', 'C', 'P'};
-constexpr std::uint32_t kVersion = 4;  // 2: XXH3-64 trailer, settings, series digests; 3: the material field; 4: open boundaries' identities and mass balance, floating bodies
+constexpr std::uint32_t kVersion = 5;  // 2: XXH3-64 trailer, settings, series digests; 3: the material field; 4: open boundaries' identities and mass balance, floating bodies; 5: absorbing paddles
 constexpr std::size_t kTrailer = sizeof(std::uint64_t);
 
 class Out {
@@ -101,6 +101,8 @@ void put_state(Out& o, const RunState& rs) {
   o.put(rs.outflow_mass);
   o.put<std::uint64_t>(rs.bodies.size());
   for (double v : rs.bodies) o.put(v);
+  o.put<std::uint64_t>(rs.paddles.size());
+  for (double v : rs.paddles) o.put(v);
   o.put(rs.frame_index);
   o.put(rs.next_frame);
   o.put(rs.next_probe);
@@ -131,6 +133,8 @@ void get_state(In& in, RunState& rs) {
   rs.outflow_mass = in.get<double>();
   rs.bodies.resize(in.count(sizeof(double), "body values"));
   for (auto& v : rs.bodies) v = in.get<double>();
+  rs.paddles.resize(in.count(sizeof(double), "paddle corrections"));
+  for (auto& v : rs.paddles) v = in.get<double>();
   rs.frame_index = in.get<std::uint64_t>();
   rs.next_frame = in.get<double>();
   rs.next_probe = in.get<double>();

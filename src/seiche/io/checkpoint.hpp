@@ -22,6 +22,7 @@ struct RunState {
   // Open boundaries' mass balance: the fluid's mass at t = 0 and what entered and left it since.
   double initial_mass = 0, inflow_mass = 0, outflow_mass = 0;
   std::vector<double> bodies;         // floating bodies' states (FloatingBodies::state)
+  std::vector<double> paddles;        // absorbing paddles: each geometry block's correction displacement (m)
   std::uint64_t frame_index = 0;      // next VTU frame number
   double next_frame = 0, next_probe = 0, next_checkpoint = 0;
   std::vector<PvdEntry> frames;       // frames written so far

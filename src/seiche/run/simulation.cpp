@@ -1,5 +1,7 @@
 #include "seiche/run/simulation.hpp"
 
+#include "seiche/boundaries/absorbing_paddle.hpp"
+
 #include <fmt/format.h>
 #include <omp.h>
 
@@ -243,6 +245,10 @@ Simulation<D>::Simulation(const CaseSpec& spec, const RunOptions& opt)
         throw InputError({"", "--restart", 0, 0}, fmt::format("{}/checkpoint.bin: {}", dir_, e.what()));
       }
     }
+    if (saved.paddles.size() != spec_.geometry.size())
+      throw InputError({"", "--restart", 0, 0},
+                       fmt::format("{}/checkpoint.bin is damaged: {} paddle corrections for {} geometry blocks", dir_,
+                                   saved.paddles.size(), spec_.geometry.size()));
     saved.integrator.cfl = rs_.integrator.cfl;  // settings come from the case file
     saved.integrator.dt_max = rs_.integrator.dt_max;
     saved.integrator.verlet_euler_every = rs_.integrator.verlet_euler_every;
@@ -254,6 +260,7 @@ Simulation<D>::Simulation(const CaseSpec& spec, const RunOptions& opt)
     rs_.next_frame = 0;
     rs_.next_probe = 0;
     rs_.next_checkpoint = spec_.checkpoint_interval;
+    rs_.paddles.assign(spec_.geometry.size(), 0.0);
     std::visit([&](const auto& s) { s.move_walls(ps_, 0.0, 0.0); }, scheme_);  // wall velocities at t = 0
     remove_escaped();
     rs_.initial_mass = fluid_mass();
@@ -563,6 +570,7 @@ double Simulation<D>::step() {
   // The scheme times its own passes; the rest of the step is the integrator's arithmetic.
   const double inside0 = times_.pairs + times_.boundary + times_.integration;
   const auto t0 = Clock::now();
+  set_absorbing_paddles();
   double dt = 0;
   if (wcsph) {
     dt = integrate_step(spec_.integrator, rs_.integrator, *wcsph, cells_, ps_, rs_.time);
@@ -574,6 +582,7 @@ double Simulation<D>::step() {
     }
   }
   rs_.time += dt;
+  for (std::size_t g = 0; g < paddle_v_.size(); ++g) rs_.paddles[g] += paddle_v_[g] * dt;
   times_.integration += seconds_since(t0) - (times_.pairs + times_.boundary + times_.integration - inside0);
   bodies_.advance(dt);  // floating bodies: velocities from the forces of the step's last evaluation
   if (shifting_.model != ShiftingModel::None) {
@@ -589,6 +598,32 @@ double Simulation<D>::step() {
   times_.neighbor += seconds_since(t1);
   sort_particles();
   return dt;
+}
+
+// Absorbing paddles (boundaries/absorbing_paddle.hpp): each one's correction velocity over the
+// step about to be taken, from the level its gauge reads now (the gauge moves with the paddle).
+template <int D>
+void Simulation<D>::set_absorbing_paddles() {
+  paddle_v_.clear();
+  for (std::size_t g = 0; g < spec_.geometry.size(); ++g) {
+    const MotionSpec& m = spec_.geometry[g].motion;
+    if (!m.absorbing) continue;
+    paddle_v_.resize(spec_.geometry.size(), 0.0);
+    const Motion<D> own{m};
+    const double x_c = rs_.paddles[g];
+    Vec<D> gauge, up = Vec<D>::zero();
+    for (int d = 0; d < D; ++d) gauge[d] = static_cast<real>(m.absorb_gauge[d]);
+    gauge[0] = static_cast<real>(m.absorb_gauge[0] + own.own_translation(rs_.time, 0)[0] + x_c);
+    up[D - 1] = 1;
+    const double level = with_kernel<D>(spec_.kernel, static_cast<real>(spec_.h), [&](const auto& kern) {
+      return probe_level(cells_, ps_, kern, gauge, up, static_cast<real>(spec_.dp), 0.0);
+    });
+    double g_abs = 0;
+    for (int d = 0; d < D; ++d) g_abs += spec_.gravity[d] * spec_.gravity[d];
+    const double bed = m.absorb_gauge[D - 1] - 0.5 * m.water_depth;
+    paddle_v_[g] = absorbing_velocity(own, level - bed - m.water_depth, rs_.time, x_c, std::sqrt(g_abs));
+    std::visit([&](auto& s) { s.set_paddle_correction(g, rs_.time, x_c, paddle_v_[g]); }, scheme_);
+  }
 }
 
 template <int D>

@@ -99,6 +99,7 @@ class Simulation {
   void open_outputs();
   std::string checkpoint_note() const;
   void log_solve(double dt);
+  void set_absorbing_paddles();
 
   CaseSpec spec_;
   RunOptions opt_;
@@ -119,6 +120,7 @@ class Simulation {
   std::unique_ptr<CsvSeries> solver_csv_;  // ISPH: one row per pressure solve
   std::unique_ptr<CsvSeries> bodies_csv_;  // floating bodies: probes/bodies.csv
   StageTimes times_;
+  std::vector<double> paddle_v_;  // absorbing paddles: each block's correction velocity over the present step
   std::unique_ptr<RunLock> lock_;  // the output directory, for this run alone
 };
 

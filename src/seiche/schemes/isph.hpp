@@ -150,6 +150,13 @@ class Isph {
   double step(IntegratorState& st, const CellList<D>& cells, ParticleSet<D>& ps, double t) const;
 
   void move_walls(ParticleSet<D>& ps, double t0, double t1) const;
+  // An absorbing paddle's correction of block g's motion from t0: x (m) changing at v (m/s)
+  // (boundaries/absorbing_paddle.hpp).
+  void set_paddle_correction(std::size_t g, double t0, double x, double v) {
+    motions_[g].corr_t0 = t0;
+    motions_[g].corr_x = x;
+    motions_[g].corr_v = v;
+  }
   bool any_moving_wall() const;
 
   void set_timers(StageTimes* t) { times_ = t; }

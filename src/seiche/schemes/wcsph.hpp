@@ -92,6 +92,13 @@ class Wcsph {
 
   // Moves wall blocks with prescribed motion from t0 to t1 and sets their velocity at t1.
   void move_walls(ParticleSet<D>& ps, double t0, double t1) const;
+  // An absorbing paddle's correction of block g's motion from t0: x (m) changing at v (m/s)
+  // (boundaries/absorbing_paddle.hpp).
+  void set_paddle_correction(std::size_t g, double t0, double x, double v) {
+    motions_[g].corr_t0 = t0;
+    motions_[g].corr_x = x;
+    motions_[g].corr_v = v;
+  }
 
   // Whether particle i carries an evolving density (fluid; walls of the dynamic condition).
   bool integrates_density(const ParticleSet<D>& ps, std::size_t i) const {
