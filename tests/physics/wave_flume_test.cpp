@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <complex>
 #include <cstdio>
 #include <numbers>
 #include <string>
@@ -20,6 +19,7 @@
 #include "seiche/boundaries/wave_theory.hpp"
 #include "seiche/io/probes.hpp"
 #include "seiche/run/simulation.hpp"
+#include "seiche/validation/wave_analysis.hpp"
 
 using namespace seiche;
 using namespace seiche::test;
@@ -151,41 +151,11 @@ TEST(WaveFlume, SolitaryWaveKeepsItsHeightAndCelerity) {
 
 namespace {
 
-// The incident and reflected wave heights of a regular wave (period T, wave number k) from level
-// series at three or more gauges, by the least squares of Mansard & Funke (1980): each gauge's
-// Fourier coefficient at omega over whole periods, c_p = A_I exp(-i k x_p) + A_R exp(i k x_p).
-std::pair<double, double> incident_and_reflected(const std::vector<double>& t, const std::vector<std::vector<double>>& eta,
-                                                 const std::vector<double>& x, double T, double k) {
-  using C = std::complex<double>;
-  const double w = 2 * std::numbers::pi / T;
-  const double n_periods = std::floor((t.back() - t.front()) / T);
-  std::vector<C> c(x.size());
-  for (std::size_t p = 0; p < x.size(); ++p) {
-    double n = 0;
-    for (std::size_t i = 0; i < t.size(); ++i)
-      if (t[i] < t.front() + n_periods * T) {
-        c[p] += eta[p][i] * std::exp(C(0, -w * t[i]));
-        n += 1;
-      }
-    c[p] *= 2 / n;
-  }
-  // Normal equations of the 2 unknowns.
-  C a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;
-  for (std::size_t p = 0; p < x.size(); ++p) {
-    const C e1 = std::exp(C(0, -k * x[p])), e2 = std::exp(C(0, k * x[p]));
-    a11 += std::conj(e1) * e1, a12 += std::conj(e1) * e2, a22 += std::conj(e2) * e2;
-    b1 += std::conj(e1) * c[p], b2 += std::conj(e2) * c[p];
-  }
-  const C det = a11 * a22 - a12 * std::conj(a12);
-  const C AI = (b1 * a22 - a12 * b2) / det, AR = (a11 * b2 - std::conj(a12) * b1) / det;
-  return {2 * std::abs(AI), 2 * std::abs(AR)};
-}
-
 // The flume of cases/wave_flume_2d.toml cut to 4 m, at h/dp = 10, without its damping zone (the
 // end wall reflects everything), the paddle absorbing or not: the incident and reflected heights
 // at the reflection gauges R1-R3 over t = 9 to 15 s, after the end wall's reflection has come
 // back to the paddle.
-std::pair<double, double> closed_flume(bool absorbing) {
+IncidentReflected closed_flume(bool absorbing) {
   const std::string motion = "{ type = \"piston_wave\", wave_height = 0.04, period = 1.5, water_depth = 0.4 }";
   std::string with = motion;
   if (absorbing) with.replace(with.size() - 2, 2, ", absorption = true }");
@@ -213,7 +183,7 @@ std::pair<double, double> closed_flume(bool absorbing) {
         return probe_level(sim.cells(), sim.particles(), kern, Vec<2>{real(x[p]), real(0.2)}, up, static_cast<real>(c.dp), 0.0);
       }) - 0.4);
   }
-  return incident_and_reflected(t, eta, x, 1.5, wave_number(2 * std::numbers::pi / 1.5, 0.4, 9.81));
+  return mansard_funke(t, eta, x, 1.5, wave_number(2 * std::numbers::pi / 1.5, 0.4, 9.81));
 }
 
 }  // namespace
@@ -221,8 +191,8 @@ std::pair<double, double> closed_flume(bool absorbing) {
 TEST(WaveFlume, AbsorbingPaddleKeepsTheIncidentWave) {
   // Two runs of 15 s of a 4 m flume, about 20 s in the release build.
   if (SEICHE_UNDER_SANITIZER) GTEST_SKIP() << "a long run; its code is under the sanitizers in WaveMakers.*";
-  const auto [hi_on, hr_on] = closed_flume(true);
-  const auto [hi_off, hr_off] = closed_flume(false);
+  const IncidentReflected on = closed_flume(true), off = closed_flume(false);
+  const double hi_on = on.incident, hr_on = on.reflected, hi_off = off.incident, hr_off = off.reflected;
   std::printf("closed 4 m flume, t = 9 .. 15 s: absorbing paddle incident %.4f m, reflected %.4f m; plain paddle incident "
               "%.4f m, reflected %.4f m (target 0.04 m)\n", hi_on, hr_on, hi_off, hr_off);
   EXPECT_NEAR(hi_on, 0.04, 0.15 * 0.04) << "the paddle absorbs the returning wave and still makes its own";

@@ -95,6 +95,7 @@ TEST(CsvTable, HeaderCommentsQuotesAndErrors) {
             std::string::npos);
   EXPECT_NE(table_error(test::write_temp_file("empty.csv", "# nothing\nt,x\n")).find("holds no rows"), std::string::npos);
   EXPECT_NE(table_error("/nonexistent/t.csv").find("cannot open"), std::string::npos);
+  EXPECT_NE(table_error("/dev/zero").find("not a regular file"), std::string::npos) << "a device is not read to its end";
 }
 
 TEST(TableMotion, PathAndAngleAboutACarriedCentre) {

@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -58,6 +59,9 @@ std::size_t CsvTable::column(const std::string& name) const {
 }
 
 CsvTable read_csv_table(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw CsvTableError(fmt::format("'{}' is not a regular file", path));
   std::ifstream file(path, std::ios::binary);
   if (!file) throw CsvTableError(fmt::format("cannot open the table '{}'", path));
   std::ostringstream bytes;

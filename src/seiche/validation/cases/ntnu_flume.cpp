@@ -20,6 +20,7 @@
 #include "seiche/io/probes.hpp"
 #include "seiche/validation/case_registry.hpp"
 #include "seiche/validation/case_setup.hpp"
+#include "seiche/validation/wave_analysis.hpp"
 
 namespace seiche::validation {
 namespace {
@@ -29,36 +30,8 @@ constexpr const char* kFile = "ntnu_flume_2d.toml";
 constexpr const char* kData = "sundsdal2025_flapflume_calibrated_wave_T1p210_H0p024_1041_1.csv";
 const char* const kProbes[] = {"WP_1 [m]", "WP_2 [m]", "WP_3 [m]", "WP_4 [m]", "WP_6 [m]"};
 
-// The sinusoid a + b cos wt + c sin wt fitted to (t, y) over [t0, t1] (least squares): height
-// 2 sqrt(b^2 + c^2) and the phase phi of H/2 cos(wt - phi).
-struct Sinusoid {
-  double height = 0, phase = 0;
-};
 Sinusoid fit(const std::vector<double>& t, const std::vector<double>& y, double t0, double t1) {
-  const double w = 2 * std::numbers::pi / T;
-  double A[3][3] = {}, r[3] = {};
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    if (t[i] < t0 || t[i] > t1 || !std::isfinite(y[i])) continue;
-    const double f[3] = {1, std::cos(w * t[i]), std::sin(w * t[i])};
-    for (int a = 0; a < 3; ++a) {
-      r[a] += f[a] * y[i];
-      for (int b = 0; b < 3; ++b) A[a][b] += f[a] * f[b];
-    }
-  }
-  // Gaussian elimination of the 3 x 3 normal equations (well conditioned over whole periods).
-  for (int k = 0; k < 3; ++k)
-    for (int i = k + 1; i < 3; ++i) {
-      const double m = A[i][k] / A[k][k];
-      for (int j = k; j < 3; ++j) A[i][j] -= m * A[k][j];
-      r[i] -= m * r[k];
-    }
-  double x[3];
-  for (int i = 2; i >= 0; --i) {
-    double s = r[i];
-    for (int j = i + 1; j < 3; ++j) s -= A[i][j] * x[j];
-    x[i] = s / A[i][i];
-  }
-  return {2 * std::hypot(x[1], x[2]), std::atan2(x[2], x[1])};
+  return fit_sinusoid(t, y, t0, t1, T);
 }
 
 double wrapped_degrees(double radians) { return std::remainder(radians, 2 * std::numbers::pi) * 180 / std::numbers::pi; }
