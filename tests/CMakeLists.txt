@@ -62,6 +62,7 @@ seiche_test(physics_tests physics
   physics/symmetric_pairs_test.cpp
   physics/halo_hook_test.cpp
   physics/wave_flume_test.cpp
+  physics/block_loads_test.cpp
   physics/two_layer_test.cpp
   physics/open_boundary_test.cpp
   physics/floating_body_test.cpp)

@@ -51,7 +51,7 @@ void restart_matches(const CaseSpec& c, const std::string& tag) {
     for (int d = 0; d < 2; ++d)
       differing += (a.pos[i][d] != b.pos[i][d]) + (a.vel[i][d] != b.vel[i][d]) + (i < a.rho.size() && a.rho[i] != b.rho[i]);
   EXPECT_EQ(differing, 0u);
-  for (const char* f : {"probes/global.csv", "probes/pressure.csv", "probes/bodies.csv"})
+  for (const char* f : {"probes/global.csv", "probes/pressure.csv", "probes/bodies.csv", "probes/forces.csv"})
     EXPECT_EQ(read_text((base / "split" / f).string()), read_text((base / "straight" / f).string())) << f;
   EXPECT_EQ(fs::exists(base / "straight/probes/bodies.csv"), !resumed.bodies().empty());
   EXPECT_GT(read_text((base / "straight/probes/global.csv").string()).size(), 1000u);
@@ -97,12 +97,14 @@ TEST(Restart, SameStateAsUninterruptedFloatingBody) {
 }
 
 TEST(Restart, SameStateAsUninterruptedAbsorbingPaddle) {
-  // The absorbing paddle's correction (its displacement so far) is in the checkpoint.
+  // The absorbing paddle's correction (its displacement so far) is in the checkpoint; the blocks'
+  // loads (probes/forces.csv) continue.
   const CaseSpec c = edited_case(source("cases/wave_flume_2d.toml"),
                                  {{"dp = 0.02 ", "dp = 0.04 "},
                                   {"water_depth = 0.4 }", "water_depth = 0.4, ramp = 0.2, absorption = true }"},
                                   {"frame_interval = 0.1", "frame_interval = 0.01"},
-                                  {"[probes]\ninterval = 0.01", "[probes]\ninterval = 0.002"}});
+                                  {"[probes]\ninterval = 0.01", "[probes]\ninterval = 0.002\nforces = true"}});
   ASSERT_TRUE(c.geometry[1].motion.absorbing);
+  ASSERT_TRUE(c.probe_forces);
   restart_matches(c, "absorbing_paddle");
 }

@@ -1352,6 +1352,9 @@ CaseSpec read_root(const toml::table& root, const std::string& file, std::string
   r.read("output.checkpoint_interval", c, c.end_time / 10);
   r.read("output.log_interval", c);
   r.read("probes.interval", c, c.frame_interval / 20);
+  r.read("probes.forces", c);
+  if (c.probe_forces && c.scheme != SchemeKind::Wcsph)
+    r.fail("probes.forces", "the blocks' loads are summed from WCSPH's pair terms: it takes sph.scheme = \"wcsph\"");
   // Outputs a run could never write: each count is bounded, so that no loop or directory grows
   // without a limit a user set by accident.
   for (const auto& [key, interval, most, what] :

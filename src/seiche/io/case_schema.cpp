@@ -659,6 +659,12 @@ std::vector<KeySpec> make_schema() {
   // [probes]
   s.push_back(lands(positive(key("probes.interval", VT::Real, "output.frame_interval / 20", "s",
                            "Simulated time between probe samples (all probes and the global series).")), &CaseSpec::probe_interval));
+  s.push_back(lands(defaults_to(key("probes.forces", VT::Boolean, "", "",
+                           "Write probes/forces.csv: the fluid's force on every wall block (its particles' share of the "
+                           "pair terms) and its moment about the block's reference point (the centre its rotation turns "
+                           "about, a floating body's centre of mass, else the centroid of its particles), with that point, "
+                           "for each block `g<index>` (its index among the [[geometry]] tables). WCSPH."), false),
+                    &CaseSpec::probe_forces));
   s.push_back(key("probes.pressure", VT::TableArray, "", "",
                   "Pressure probes: Shepard-normalised kernel interpolation at a point; a point on a wall surface reads the wall pressure "
                   "(a flush sensor); a point more than dp/2 inside a wall is refused (it would read the wall particles' "

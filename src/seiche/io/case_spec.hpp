@@ -117,6 +117,7 @@ struct CaseSpec {
   double frame_interval = 0, checkpoint_interval = 0, log_interval = 0;
   // [probes]
   double probe_interval = 0;
+  bool probe_forces = false;  // probes/forces.csv: the fluid's load on every wall block
   std::vector<ProbeSpec> pressure_probes, level_probes;
 
   std::vector<ResolvedSetting> settings;  // every key, in schema order

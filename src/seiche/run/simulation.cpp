@@ -332,8 +332,10 @@ void Simulation<D>::open_outputs() {
   const std::string sp = dir_ + "/probes/solver.csv";
   if (isph()) solver_csv_ = std::make_unique<CsvSeries>();
   if (!bodies_.empty()) bodies_csv_ = std::make_unique<CsvSeries>();
-  const std::string bp = dir_ + "/probes/bodies.csv";
-  const std::size_t nseries = 3 + (solver_csv_ ? 1 : 0) + (bodies_csv_ ? 1 : 0);
+  const std::string bp = dir_ + "/probes/bodies.csv", fp = dir_ + "/probes/forces.csv";
+  if (spec_.probe_forces) forces_csv_ = std::make_unique<CsvSeries>();
+  const std::size_t nseries = 3 + (solver_csv_ ? 1 : 0) + (bodies_csv_ ? 1 : 0) + (forces_csv_ ? 1 : 0);
+  const std::size_t bodies_at = 3 + (solver_csv_ ? 1 : 0), forces_at = bodies_at + (bodies_csv_ ? 1 : 0);
   if (opt_.restart) {
     if (rs_.csv_lengths.size() != nseries)
       throw InputError({"", "--restart", 0, 0}, fmt::format("{}/checkpoint.bin holds {} probe series, and this case writes {}",
@@ -343,7 +345,8 @@ void Simulation<D>::open_outputs() {
       level_csv_->resume(lp, rs_.csv_lengths[1], rs_.csv_digests[1]);
       global_csv_->resume(gp, rs_.csv_lengths[2], rs_.csv_digests[2]);
       if (solver_csv_) solver_csv_->resume(sp, rs_.csv_lengths[3], rs_.csv_digests[3]);
-      if (bodies_csv_) bodies_csv_->resume(bp, rs_.csv_lengths[nseries - 1], rs_.csv_digests[nseries - 1]);
+      if (bodies_csv_) bodies_csv_->resume(bp, rs_.csv_lengths[bodies_at], rs_.csv_digests[bodies_at]);
+      if (forces_csv_) forces_csv_->resume(fp, rs_.csv_lengths[forces_at], rs_.csv_digests[forces_at]);
     } catch (const std::runtime_error& e) {
       throw InputError({"", "--restart", 0, 0}, e.what());
     }
@@ -352,6 +355,19 @@ void Simulation<D>::open_outputs() {
     level_csv_->create(lp, lnames);
     global_csv_->create(gp, gnames);
     if (bodies_csv_) bodies_csv_->create(bp, bodies_.columns());
+    if (forces_csv_) {  // per wall block: force, moment about its reference point, the point
+      std::vector<std::string> cols;
+      const char* xyz[] = {"x", "y", "z"};
+      for (std::size_t g = 0; g < spec_.geometry.size(); ++g) {
+        if (spec_.geometry[g].kind != BlockKind::Wall) continue;
+        for (int d = 0; d < D; ++d) cols.push_back(fmt::format("g{}_f{}", g, xyz[d]));
+        if (D == 2) cols.push_back(fmt::format("g{}_mz", g));
+        else
+          for (int d = 0; d < 3; ++d) cols.push_back(fmt::format("g{}_m{}", g, xyz[d]));
+        for (int d = 0; d < D; ++d) cols.push_back(fmt::format("g{}_{}", g, xyz[d]));
+      }
+      forces_csv_->create(fp, cols);
+    }
     if (solver_csv_)
       solver_csv_->create(sp, {"step", "dt", "iterations", "residual", "tolerance", "unknowns", "free_surface", "pinned", "retries"});
   }
@@ -445,6 +461,11 @@ void Simulation<D>::setup_open_boundaries() {
 
 template <int D>
 void Simulation<D>::setup_bodies() {
+  if (Wcsph<D>* w = std::get_if<Wcsph<D>>(&scheme_); w && spec_.probe_forces) {  // every wall block's load
+    std::vector<char> flags(spec_.geometry.size(), 0);
+    for (std::size_t g = 0; g < spec_.geometry.size(); ++g) flags[g] = spec_.geometry[g].kind == BlockKind::Wall;
+    w->set_reported_blocks(std::move(flags));
+  }
   std::vector<std::uint16_t> groups;
   std::vector<BodySpec> specs;
   for (std::size_t b = 0; b < spec_.geometry.size(); ++b)
@@ -712,6 +733,20 @@ void Simulation<D>::sample_probes() {
   level_csv_->row(rs_.time, lv);
   global_csv_->row(rs_.time, gv);
   if (bodies_csv_) bodies_csv_->row(rs_.time, bodies_.row());
+  if (forces_csv_) {
+    const auto& loads = std::get<Wcsph<D>>(scheme_).block_loads();
+    std::vector<double> v;
+    for (std::size_t g = 0; g < spec_.geometry.size(); ++g) {
+      if (spec_.geometry[g].kind != BlockKind::Wall) continue;
+      const typename Wcsph<D>::BlockLoad l = g < loads.size() ? loads[g] : typename Wcsph<D>::BlockLoad{};
+      for (int d = 0; d < D; ++d) v.push_back(l.force[d]);
+      if (D == 2) v.push_back(l.moment[2]);
+      else
+        for (int d = 0; d < 3; ++d) v.push_back(l.moment[d]);
+      for (int d = 0; d < D; ++d) v.push_back(l.point[d]);
+    }
+    forces_csv_->row(rs_.time, v);
+  }
 }
 
 template <int D>
@@ -726,11 +761,12 @@ void Simulation<D>::write_checkpoint_now() {
     rs_.csv_lengths.push_back(solver_csv_->length());
     rs_.csv_digests.push_back(solver_csv_->digest());
   }
-  if (bodies_csv_) {
-    bodies_csv_->flush();
-    rs_.csv_lengths.push_back(bodies_csv_->length());
-    rs_.csv_digests.push_back(bodies_csv_->digest());
-  }
+  for (CsvSeries* c : {bodies_csv_.get(), forces_csv_.get()})
+    if (c) {
+      c->flush();
+      rs_.csv_lengths.push_back(c->length());
+      rs_.csv_digests.push_back(c->digest());
+    }
   rs_.bodies = bodies_.state();
   write_checkpoint<D>(dir_ + "/checkpoint.bin", rs_, ps_);
 }

@@ -119,6 +119,7 @@ class Simulation {
   std::unique_ptr<CsvSeries> pressure_csv_, level_csv_, global_csv_;
   std::unique_ptr<CsvSeries> solver_csv_;  // ISPH: one row per pressure solve
   std::unique_ptr<CsvSeries> bodies_csv_;  // floating bodies: probes/bodies.csv
+  std::unique_ptr<CsvSeries> forces_csv_;  // probes.forces: probes/forces.csv
   StageTimes times_;
   std::vector<double> paddle_v_;  // absorbing paddles: each block's correction velocity over the present step
   std::unique_ptr<RunLock> lock_;  // the output directory, for this run alone

@@ -502,12 +502,12 @@ real rates_pass(const CellList<D>& cells, ParticleSet<D>& ps, const PairStage<D>
 template <int D, class K, bool Laminar, bool Antuono, bool Ghost, bool Multi>
 void body_force_pass(const CellList<D>& cells, const ParticleSet<D>& ps, const PairStage<D>& st, const K& kern,
                      const RatesConstants& k, const MaterialConstants& mk, const Vec<D>& gravity,
-                     const FloatingBodies<D>& bodies, std::vector<Vec<D>>& force, std::vector<NeighborBuffer<D>>& buffers) {
+                     const std::vector<char>& take, std::vector<Vec<D>>& force, std::vector<NeighborBuffer<D>>& buffers) {
   const StageView<D> view(st);
   force.assign(ps.size(), Vec<D>::zero());
   const std::int32_t nmat = static_cast<std::int32_t>(mk.k.size());
   for_each_particle(cells, [&](std::uint32_t b, const NeighborRange<D>* R, int nr) {
-    if (ps.kind[b] != kWall || bodies.body_of(ps.group[b]) < 0) return;
+    if (ps.kind[b] != kWall || ps.group[b] >= take.size() || !take[ps.group[b]]) return;
     const StageView<D> v = view;
     NeighborBuffer<D>& nb = buffers[static_cast<std::size_t>(Exec::thread())];
     real xb[D];
@@ -608,7 +608,7 @@ real rates_pass(const CellList<D>& cells, ParticleSet<D>& ps, PairStage<D>& st, 
 
 template <int D, class K>
 void body_force_pass(const CellList<D>& cells, const ParticleSet<D>& ps, const PairStage<D>& st, const K& kern,
-                     const WcsphSettings<D>& s, const FloatingBodies<D>& bodies, std::vector<Vec<D>>& force,
+                     const WcsphSettings<D>& s, const std::vector<char>& take, std::vector<Vec<D>>& force,
                      std::vector<NeighborBuffer<D>>& buffers) {
   const bool laminar = s.viscosity == ViscosityKind::Laminar, antuono = s.diffusion == DiffusionKind::Antuono;
   const bool multi = s.multi_material(), ghost = s.walls == WallKind::Adami && s.no_slip;
@@ -616,7 +616,7 @@ void body_force_pass(const CellList<D>& cells, const ParticleSet<D>& ps, const P
   const MaterialConstants mk = multi ? material_constants(s) : MaterialConstants{};
   auto run = [&](auto lam, auto ant, auto gh, auto mul) {
     body_force_pass<D, K, decltype(lam)::value, decltype(ant)::value, decltype(gh)::value, decltype(mul)::value>(
-        cells, ps, st, kern, k, mk, s.gravity, bodies, force, buffers);
+        cells, ps, st, kern, k, mk, s.gravity, take, force, buffers);
   };
   using T = std::true_type;
   using F = std::false_type;
@@ -718,10 +718,16 @@ TimeStepLimits Wcsph<D>::evaluate(const CellList<D>& cells, ParticleSet<D>& ps, 
     TimeStepLimits lim;
     lim.max_visc_speed = riemann ? riemann_rates_pass(cells, ps, stage_, s_, buffers_, counts_)
                                  : rates_pass(cells, ps, stage_, kern, s_, buffers_, counts_);
-    if (bodies_ && !bodies_->empty()) {
+    const bool floating = bodies_ && !bodies_->empty();
+    if (floating || !reported_.empty()) {
       ScopedTimer body_timer(slot(&StageTimes::boundary));
-      body_force_pass(cells, ps, stage_, kern, s_, *bodies_, body_force_, buffers_);
-      bodies_->gather_forces(ps, body_force_);
+      const std::size_t groups = std::max(reported_.size(), motions_.size());
+      take_.assign(groups, 0);
+      for (std::size_t g = 0; g < groups; ++g)
+        take_[g] = (g < reported_.size() && reported_[g]) || (floating && bodies_->body_of(static_cast<std::uint16_t>(g)) >= 0);
+      body_force_pass(cells, ps, stage_, kern, s_, take_, body_force_, buffers_);
+      if (floating) bodies_->gather_forces(ps, body_force_);
+      if (!reported_.empty()) sum_block_loads(ps, t);
     }
     if (s_.walls == WallKind::Repulsive) {
       ScopedTimer wall_timer(slot(&StageTimes::boundary));
@@ -758,6 +764,51 @@ void Wcsph<D>::density_filter(const CellList<D>& cells, ParticleSet<D>& ps) cons
     });
   });
   ps.rho.swap(out);
+}
+
+// The loads of the reported blocks from the per-particle forces of the body pass: the force, and
+// the moment about the block's reference point (the rotation's centre at t, a floating body's
+// centre of mass, else the centroid of the block's wall particles).
+template <int D>
+void Wcsph<D>::sum_block_loads(const ParticleSet<D>& ps, double t) const {
+  const std::size_t groups = reported_.size();
+  loads_.assign(groups, BlockLoad{});
+  std::vector<double> count(groups, 0.0);
+  std::vector<char> fixed_point(groups, 0);
+  for (std::size_t g = 0; g < groups; ++g) {
+    if (!reported_[g]) continue;
+    if (g < motions_.size() && motions_[g].rotates()) {
+      const auto c = motions_[g].center_at(t);
+      for (int d = 0; d < D; ++d) loads_[g].point[d] = c[d];
+      fixed_point[g] = 1;
+    } else if (bodies_ && bodies_->body_of(static_cast<std::uint16_t>(g)) >= 0) {
+      const BodyState& b = bodies_->body(static_cast<std::size_t>(bodies_->body_of(static_cast<std::uint16_t>(g))));
+      for (int d = 0; d < D; ++d) loads_[g].point[d] = b.c[d];
+      fixed_point[g] = 1;
+    }
+  }
+  for (std::size_t i = 0; i < ps.size(); ++i) {  // centroids
+    const std::uint16_t g = ps.group[i];
+    if (ps.kind[i] != kWall || g >= groups || !reported_[g] || fixed_point[g]) continue;
+    for (int d = 0; d < D; ++d) loads_[g].point[d] += double(ps.pos[i][d]);
+    count[g] += 1;
+  }
+  for (std::size_t g = 0; g < groups; ++g)
+    if (count[g] > 0)
+      for (int d = 0; d < D; ++d) loads_[g].point[d] /= count[g];
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const std::uint16_t g = ps.group[i];
+    if (ps.kind[i] != kWall || g >= groups || !reported_[g]) continue;
+    double r[3] = {0, 0, 0}, f[3] = {0, 0, 0};
+    for (int d = 0; d < D; ++d) {
+      r[d] = double(ps.pos[i][d]) - loads_[g].point[d];
+      f[d] = double(body_force_[i][d]);
+      loads_[g].force[d] += f[d];
+    }
+    loads_[g].moment[0] += r[1] * f[2] - r[2] * f[1];
+    loads_[g].moment[1] += r[2] * f[0] - r[0] * f[2];
+    loads_[g].moment[2] += r[0] * f[1] - r[1] * f[0];
+  }
 }
 
 template <int D>

@@ -132,6 +132,14 @@ class Wcsph {
   // Floating bodies (boundaries/floating_body.hpp): each evaluation sums the fluid's force on
   // their particles into them, and move_walls moves them rigidly; none when null. Not owned.
   void set_bodies(FloatingBodies<D>* b) { bodies_ = b; }
+  // The fluid's force and moment on wall blocks (probes.forces): each evaluation sums them on the
+  // blocks whose flag is set, the moment about each block's reference point (its rotation's
+  // centre where it turns, else the centroid of its particles).
+  struct BlockLoad {
+    double force[3] = {0, 0, 0}, moment[3] = {0, 0, 0}, point[3] = {0, 0, 0};
+  };
+  void set_reported_blocks(std::vector<char> flags) { reported_ = std::move(flags); }
+  const std::vector<BlockLoad>& block_loads() const { return loads_; }
 
   // Pairs seen by the rates pass since construction: candidates tested (from the cells),
   // neighbours within the support (each particle's, itself included) and pair evaluations (a pair
@@ -146,6 +154,7 @@ class Wcsph {
 
  private:
   double* slot(double StageTimes::*m) const { return times_ ? &(times_->*m) : nullptr; }
+  void sum_block_loads(const ParticleSet<D>& ps, double t) const;
   void halo(HaloPoint at) const {
     if (halo_) halo_(at, stage_);
   }
@@ -154,6 +163,9 @@ class Wcsph {
   const OpenBoundaries<D>* open_ = nullptr;
   FloatingBodies<D>* bodies_ = nullptr;
   mutable std::vector<Vec<D>> body_force_;  // per particle: the fluid's force on a body particle
+  std::vector<char> reported_;               // per block: its load is summed (probes.forces)
+  mutable std::vector<char> take_;           // per block: its particles' forces are summed (bodies, reported)
+  mutable std::vector<BlockLoad> loads_;     // per block, at the last evaluation
   mutable std::vector<Vec<D>> wall_accel_;  // per particle: a rotating wall's acceleration (Adami walls)
   mutable PairStage<D> stage_;  // reused between evaluations: no allocation per step
   mutable std::vector<NeighborBuffer<D>> buffers_;  // one per thread
