@@ -164,7 +164,7 @@ TEST(OpenBoundary, ImposeExtrapolatesAndPrescribes) {
   cells.bin(ps.pos, perm);
   ParticleSet<2>::PermuteScratch scratch;
   ps.permute(perm, scratch);
-  ob.impose(cells, ps);
+  ob.impose(cells, ps, 0.0);
   int checked = 0;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (ps.kind[i] != std::uint8_t(Kind::Buffer)) continue;
@@ -249,4 +249,40 @@ TEST(OpenBoundary, CaseReaderRefusals) {
     const std::string e = open_error(r.from, r.to);
     EXPECT_NE(e.find(r.says), std::string::npos) << r.to << ": " << e;
   }
+}
+
+TEST(OpenBoundary, InflowVelocityFromATimeSeries) {
+  // u(t) from a CSV: 0 at t = 0, 0.5 m/s from t = 1 s; v held at 0.
+  const std::string file = test::write_temp_file("inflow.csv", "# inflow\nt,u\n0,0\n0.5,0.25\n1,0.5\n2,0.5\n");
+  std::string text = kOpenCase;
+  text.replace(text.find("velocity = [0.5, 0.0]"), 21,
+               "velocity_file = \"" + file + "\"\nvelocity_time = \"t\"\nvelocity_columns = [\"u\", \"\"]");
+  const CaseSpec c = read_case_text(text, "open.toml");
+  const OpenBoundarySpec& o = c.open_boundaries[0];
+  EXPECT_NEAR(o.velocity_series[0](0.5), 0.25, 1e-12);
+  EXPECT_NEAR(o.velocity_series[0](3.0), 0.5, 1e-12) << "the last row's after it";
+  EXPECT_EQ(o.velocity_series[1](0.7), 0.0);
+  // A buffer particle takes the series' value at the time of the evaluation.
+  const double dp = 0.05;
+  const OpenBoundaries<2> ob({o}, dp, KernelKind::WendlandC2, real(1.5 * dp), water(), Vec<2>::zero());
+  ParticleSet<2> ps;
+  ps.push_back(Vec<2>{{real(-0.1), real(0.2)}}, Vec<2>::zero(), 1000, 0, real(1000 * dp * dp), Kind::Buffer, 0);
+  ps.zone.push_back(1);
+  CellList<2> cells;
+  const bool periodic[2] = {false, false};
+  cells.setup(Vec<2, double>{{-0.3, -0.1}}, Vec<2, double>{{1.0, 0.6}}, 3 * dp, periodic, 2);
+  std::vector<std::uint32_t> perm;
+  cells.bin(ps.pos, perm);
+  for (double t : {0.25, 0.75, 1.5}) {
+    ob.impose(cells, ps, t);
+    EXPECT_NEAR(ps.vel[0][0], o.velocity_series[0](t), 1e-6) << t;
+    EXPECT_EQ(ps.vel[0][1], real(0));
+  }
+  // Refusals: both velocity and the file; a column count that is not the dimension.
+  std::string both = text;
+  both.replace(both.find("velocity_time"), 13, "velocity = [0.5, 0.0]\nvelocity_time");
+  EXPECT_THROW(read_case_text(both, "open.toml"), InputError);
+  std::string one = text;
+  one.replace(one.find("[\"u\", \"\"]"), 9, "[\"u\"]");
+  EXPECT_THROW(read_case_text(one, "open.toml"), InputError);
 }

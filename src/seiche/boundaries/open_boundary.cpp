@@ -119,7 +119,7 @@ void OpenBoundaries<D>::fill(ParticleSet<D>& ps, std::uint16_t group, std::uint3
 }
 
 template <int D>
-void OpenBoundaries<D>::impose(const CellList<D>& cells, ParticleSet<D>& ps) const {
+void OpenBoundaries<D>::impose(const CellList<D>& cells, ParticleSet<D>& ps, double t) const {
   if (zones_.empty()) return;
   const std::size_t n = ps.size();
   // Prescribed velocities given as expressions: evaluated one particle at a time (a parser is not
@@ -184,7 +184,8 @@ void OpenBoundaries<D>::impose(const CellList<D>& cells, ParticleSet<D>& ps) con
           for (int d = 0; d < D; ++d) ps.vel[i][d] = extrapolated(d + 1);
       } else {
         for (int d = 0; d < D; ++d)
-          if (s.velocity_expr[d].empty()) ps.vel[i][d] = static_cast<real>(s.velocity[d]);
+          if (!s.velocity_series[d].empty()) ps.vel[i][d] = static_cast<real>(s.velocity_series[d](t));
+          else if (s.velocity_expr[d].empty()) ps.vel[i][d] = static_cast<real>(s.velocity[d]);
       }
     });
   });

@@ -20,6 +20,8 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+
+#include "seiche/core/path_spline.hpp"
 #include <vector>
 
 #include "seiche/kernels/kernel.hpp"
@@ -40,6 +42,8 @@ struct OpenBoundarySpec {
   OpenVelocity velocity_mode = OpenVelocity::Prescribed;
   double velocity[3] = {0, 0, 0};  // prescribed components that are numbers (m/s)
   std::string velocity_expr[3];    // prescribed components given as expressions of x, y, z (else empty)
+  std::string velocity_file, velocity_time;  // prescribed from a CSV time series: the file and its time column
+  PathSpline velocity_series[3];   // ... each component's spline of time (uniform over the zone; empty: not from it)
   OpenPressure pressure_mode = OpenPressure::Extrapolated;
   double pressure = 0;             // prescribed pressure (Pa)
   double level = std::numeric_limits<double>::quiet_NaN();  // free surface height (m): buffer only below it
@@ -80,7 +84,7 @@ class OpenBoundaries {
 
   // Sets the state of every buffer particle (velocity, pressure, density) from the case and the
   // fluid around it; call before the pair passes.
-  void impose(const CellList<D>& cells, ParticleSet<D>& ps) const;
+  void impose(const CellList<D>& cells, ParticleSet<D>& ps, double t) const;
 
   // Moves the buffer particles over dt and converts, creates and removes particles (see the top).
   OpenFlux advance(ParticleSet<D>& ps, double dt, std::uint32_t& next_id) const;

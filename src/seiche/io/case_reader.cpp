@@ -1097,7 +1097,34 @@ void read_open_boundaries(Reader& r, CaseSpec& c) {
                                     depth, "xyz"[a], support, static_cast<int>(std::ceil(support / c.dp - 1e-9))));
     r.read(p + "velocity_mode", o, std::string(inlet ? "prescribed" : "extrapolated"));
     r.read(p + "pressure_mode", o, std::string(inlet ? "extrapolated" : "prescribed"));
-    if (auto v = r.fields_opt(p + "velocity")) {
+    if (r.has(p + "velocity_file")) {  // a CSV time series, uniform over the zone
+      if (r.has(p + "velocity")) r.fail(p + "velocity", "give the velocity as numbers or expressions, or as velocity_file, not both");
+      if (o.velocity_mode != OpenVelocity::Prescribed)
+        r.fail(p + "velocity_file", "applies to velocity_mode = \"prescribed\" only (the velocity is extrapolated here)");
+      r.read(p + "velocity_file", o);
+      r.need(p + "velocity_time", o);
+      o.velocity_file = file_beside_case(c, o.velocity_file);
+      const std::vector<std::string> cols = r.strings_or(p + "velocity_columns");
+      if (cols.size() != static_cast<std::size_t>(c.dim))
+        r.fail(p + "velocity_columns", fmt::format("needs {} column names, one per axis (\"\" for a component held at 0)", c.dim));
+      try {
+        const CsvTable t = read_csv_table(o.velocity_file);
+        const std::vector<double>& times = t.columns[t.column(o.velocity_time)];
+        for (std::size_t k = 1; k < times.size(); ++k)
+          if (!(times[k] > times[k - 1]))
+            r.fail(p + "velocity_time", fmt::format("{}:{}: the time {} does not increase (the row before has {})", o.velocity_file,
+                                                    t.lines[k], times[k], times[k - 1]));
+        if (times.size() < 2) r.fail(p + "velocity_file", fmt::format("{}: a series needs at least two rows", o.velocity_file));
+        for (int d = 0; d < c.dim; ++d) {
+          const auto dd = static_cast<std::size_t>(d);
+          o.velocity_series[d] = cols[dd].empty() ? PathSpline(times, std::vector<double>(times.size(), 0.0))
+                                                  : PathSpline(times, t.columns[t.column(cols[dd])]);
+        }
+        r.derived(p + "velocity_digest", fmt::format("{:016x}", t.digest));
+      } catch (const CsvTableError& e) {
+        r.fail(p + "velocity_file", e.what());
+      }
+    } else if (auto v = r.fields_opt(p + "velocity")) {
       if (o.velocity_mode != OpenVelocity::Prescribed)
         r.fail(p + "velocity", "applies to velocity_mode = \"prescribed\" only (the velocity is extrapolated here)");
       for (int d = 0; d < c.dim; ++d) {

@@ -634,6 +634,15 @@ std::vector<KeySpec> make_schema() {
   s.push_back(per_dim(key("open_boundary[].velocity", VT::ExpressionArray, "zero", "m/s",
                   "Prescribed velocity (velocity_mode = \"prescribed\"): each component a number or an expression of "
                   "x, y, z, e.g. [\"4*0.01*y*(1-y)\", 0] for a parabolic profile.")));
+  s.push_back(lands(key("open_boundary[].velocity_file", VT::String, "", "",
+                  "Prescribed velocity from a CSV time series (in place of `velocity`): the file (beside the case "
+                  "file when relative; a header row names the columns), uniform over the zone, through natural cubic "
+                  "splines of time, the first row's value before it and the last's after it."), &OpenBoundarySpec::velocity_file));
+  s.push_back(lands(key("open_boundary[].velocity_time", VT::String, "", "", "velocity_file: the header of its time column (s)."),
+                  &OpenBoundarySpec::velocity_time));
+  s.push_back(per_dim(key("open_boundary[].velocity_columns", VT::StringArray, "", "",
+                  "velocity_file: the headers of the columns of the velocity's components (m/s), one per axis; \"\" for a "
+                  "component held at 0.")));
   s.push_back(one_of(choices(key("open_boundary[].velocity_mode", VT::String, "inlet: prescribed; outlet: extrapolated", "",
                   "How the buffer's velocity is set: from `velocity`, or extrapolated from the fluid (first order, from "
                   "the mirror point)."), {"prescribed", "extrapolated"}),

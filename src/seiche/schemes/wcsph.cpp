@@ -668,7 +668,7 @@ TimeStepLimits Wcsph<D>::evaluate(const CellList<D>& cells, ParticleSet<D>& ps, 
     }
     if (open_) {
       ScopedTimer timer(slot(&StageTimes::boundary));
-      open_->impose(cells, ps);
+      open_->impose(cells, ps, t);
     }
     buffers_.resize(std::max(buffers_.size(), static_cast<std::size_t>(Exec::max_threads())));
     {
