@@ -11,6 +11,7 @@
 #include <vector>
 #include <string>
 
+#include "../common/sanitizers.hpp"
 #include "physics_util.hpp"
 #include "seiche/io/case_reader.hpp"
 #include "seiche/run/simulation.hpp"
@@ -76,6 +77,9 @@ forces = true
 }  // namespace
 
 TEST(BlockLoads, HingedGateCarriesTheHydrostaticForceAndMoment) {
+  // 1.5 s of a small tank, 8 s in the release build; under the sanitizers the loads' sums run in
+  // Restart.SameStateAsUninterruptedAbsorbingPaddle (probes.forces) instead.
+  if (SEICHE_UNDER_SANITIZER) GTEST_SKIP() << "a long run; its code is under the sanitizers in the restart test";
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("seiche_loads_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   const CaseSpec c = read_case_text(kGateTank, (dir / "gate.toml").string());

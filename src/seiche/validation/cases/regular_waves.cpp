@@ -45,7 +45,10 @@ struct Result {
 
 Result run_level(const Context& ctx, const Wave& w, int n, bool zone) {
   const double dp = depth / n, length = 6 * w.L, wall = 4 * dp;
-  const double t_end = 4 * w.L / w.cg + 4 * w.T + 4 * w.T;  // the front past 4 L, the ramp (2 T) and 2 T more, 4 periods
+  // With the zone: the front past 4 L, the ramp (2 T) and 2 T more, then 4 periods. Without it: the
+  // end wall's reflection past the reflection gauges (back from 6 L to 1.25 L) instead of the front.
+  const double travel = zone ? 4 * w.L : (6 + 4.75) * w.L;
+  const double t_end = travel / w.cg + 4 * w.T + 4 * w.T;
   std::vector<Override> o = {{"sph.dp", dp},
                              {"case.end_time", t_end},
                              {"domain.max", std::vector<double>{length + 0.5, 0.9}},
@@ -109,7 +112,8 @@ void run(const Context& ctx, CaseReport& rep) {
       "the wave front has passed 4 L and the ramp two periods more: the first harmonic's height at 2 L and 4 L from "
       "the paddle (a least-squares sinusoid), the period (zero up-crossings at 2 L), the decay per wavelength between "
       "them, and the reflection coefficient K_r by least squares over three gauges at 1.25, 1.35 and 1.6 L (Mansard "
-      "& Funke 1980; the same method as `scripts/reflection.py`); without the damping zone at the coarsest level. "
+      "& Funke 1980; the same method as `scripts/reflection.py`); without the damping zone at the coarsest level, "
+      "after the end wall's reflection has come back past those gauges. "
       "h/dp = 10, 14, 20 (H/dp = 0.5 to 1). kh = 0.5 (T = 2.64 s, L = 5.03 m) is not run yet: its flume of six "
       "wavelengths (30 m) and its 32 s make h/dp = 20 about an hour on two cores.";
   rep.formulation = "WCSPH as in the case file: Wendland C2, h = 1.5 dp, Fourtakas density diffusion (delta = 0.1), "
@@ -153,8 +157,9 @@ void run(const Context& ctx, CaseReport& rep) {
                      "wall time"},
                     rows));
   if (!without.empty())
-    rep.text("Without the damping zone (the end wall reflects), at the coarsest level: the reflection coefficient and the "
-             "incident height the same gauges separate:\n\n" +
+    rep.text("Without the damping zone (the end wall reflects), at the coarsest level, over four periods after the end "
+             "wall's reflection has passed the reflection gauges: the reflection coefficient and the incident height the "
+             "same gauges separate:\n\n" +
              md_table({"wave", "resolution", "K_r", "incident H"}, without));
   const std::string at = fmt::format("h/dp = {}", levels.back());
   rep.threshold("wave height at 2 L and 4 L, every kh, " + at, "within 5 % of the target", fmt_pct_vs(worst_h, 0.05),
