@@ -91,7 +91,7 @@ void run(const Context& ctx, CaseReport& rep) {
   std::vector<double> tm = data.columns[data.column("Time [s]")];
   for (double& t : tm) t += shift;
   std::vector<int> levels = {20, 30, 40};
-  if (ctx.quick) levels = {10};
+  if (ctx.quick) levels = {16};  // the coarsest whose wall layers (3 dp) fit the case's domain below the bed (0.2 m)
   const double t1 = 18.8, t0 = t1 - window_periods * T;
   std::vector<Sinusoid> measured;
   for (const char* p : kProbes) measured.push_back(fit(tm, data.columns[data.column(p)], t0, t1));
