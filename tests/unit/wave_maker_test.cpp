@@ -210,7 +210,8 @@ TEST(WaveMakers, IrregularWavesFromASpectrum) {
   // JONSWAP's peak is sharper than Pierson-Moskowitz's; the same seed gives the same phases.
   std::string pm = test::kTinyCase + paddle;
   pm.replace(pm.find("\"jonswap\""), 9, "\"pierson_moskowitz\"");
-  const MotionSpec& p = read_case_text(pm, "flume.toml").geometry[1].motion;
+  const CaseSpec pm_case = read_case_text(pm, "flume.toml");
+  const MotionSpec& p = pm_case.geometry[1].motion;
   EXPECT_EQ(p.harmonics[5].phase, s.harmonics[5].phase);
   EXPECT_LT(p.harmonics[24].weight / p.harmonics[70].weight, s.harmonics[24].weight / s.harmonics[70].weight);
   std::string other = test::kTinyCase + paddle;
