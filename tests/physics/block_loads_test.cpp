@@ -21,58 +21,23 @@ using namespace seiche::test;
 
 namespace {
 
-const std::string kGateTank = R"([case]
-dimension = 2
-end_time = 1.5
-
-[fluid]
-density = 1000.0
-max_speed = 2.0
-viscosity = "artificial"
-alpha = 0.02
-
-[sph]
-dp = 0.02
-kernel = "wendland_c2"
-h_over_dp = 1.5
-density_diffusion = "fourtakas"
-delta = 0.1
-
-[walls]
-model = "adami"
-
-[domain]
-min = [-0.2, -0.2]
-max = [1.2, 0.8]
-
-[[geometry]]
-shape = "box"
-kind = "wall"
-min = [0.0, 0.0]
-max = [1.0, 0.6]
-fill = "hollow"
-open = ["+y"]
-
-[[geometry]]
-shape = "box"
-kind = "fluid"
-min = [0.0, 0.0]
-max = [0.8, 0.4]
-
-[[geometry]]
-shape = "box"
-kind = "wall"
-min = [0.8, 0.0]
-max = [0.88, 0.6]
-motion = { type = "rotation", center = [0.8, 0.0], angle = 0.0, frequency = 1.0 }
-
-[output]
-frame_interval = 0.5
-
-[probes]
-interval = 0.05
-forces = true
-)";
+// cases/hydrostatic_2d.toml with the water 0.8 m long and 0.4 m deep, a gate standing on the bed at
+// its end (hinged at its wet face's foot, a rotation block that does not turn) and the loads probed.
+std::string gate_tank() {
+  std::string t = read_text(source("cases/hydrostatic_2d.toml"));
+  auto edit = [&](const std::string& from, const std::string& to) {
+    const auto at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) t.replace(at, from.size(), to);
+  };
+  edit("end_time = 2.0", "end_time = 1.5");
+  edit("max = [1.0, 0.5]", "max = [0.8, 0.4]");
+  edit("\n[output]\nframe_interval = 0.1\n",
+       "\n[[geometry]]\nshape = \"box\"\nkind = \"wall\"\nmin = [0.8, 0.0]\nmax = [0.88, 0.6]\n"
+       "motion = { type = \"rotation\", center = [0.8, 0.0], angle = 0.0, frequency = 1.0 }\n"
+       "\n[output]\nframe_interval = 0.5\n\n[probes]\ninterval = 0.05\nforces = true\n");
+  return t;
+}
 
 }  // namespace
 
@@ -82,7 +47,7 @@ TEST(BlockLoads, HingedGateCarriesTheHydrostaticForceAndMoment) {
   if (SEICHE_UNDER_SANITIZER) GTEST_SKIP() << "a long run; its code is under the sanitizers in the restart test";
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("seiche_loads_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
-  const CaseSpec c = read_case_text(kGateTank, (dir / "gate.toml").string());
+  const CaseSpec c = read_case_text(gate_tank(), (dir / "gate.toml").string());
   RunOptions opt;
   opt.log = nullptr;
   opt.output_dir = (dir / "out").string();
@@ -117,7 +82,7 @@ TEST(BlockLoads, HingedGateCarriesTheHydrostaticForceAndMoment) {
 }
 
 TEST(BlockLoads, RefusedOutsideWcsph) {
-  std::string riemann = kGateTank;
+  std::string riemann = gate_tank();
   riemann.replace(riemann.find("kernel = \"wendland_c2\""), 22, "kernel = \"wendland_c2\"\nscheme = \"riemann\"");
   EXPECT_THROW(read_case_text(riemann, "gate.toml"), InputError);
 }
