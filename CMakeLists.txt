@@ -40,6 +40,23 @@ pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)  # checksums of che
 find_path(CSV_INCLUDE_DIR csv.h REQUIRED)
 find_library(CSV_LIBRARY csv REQUIRED)
 find_package(nanoflann REQUIRED)  # k-d tree: the distance to the nearest wall (mixing-length turbulence)
+# Runs over several machines: MPI (Debian's OpenMPI) and Zoltan's recursive coordinate bisection
+# (Debian's Trilinos) for the domain decomposition. Without them the build is one process only.
+option(SEICHE_MPI "Build the distributed (MPI) runs when MPI and Zoltan are found" ON)
+set(SEICHE_WITH_MPI OFF)
+if(SEICHE_MPI)
+  find_package(MPI COMPONENTS CXX)
+  # Zoltan's header and library directly: Debian's ZoltanConfig.cmake names libptscotch-dev's
+  # files, which its package does not pull in, and RCB needs none of them.
+  find_path(ZOLTAN_INCLUDE_DIR zoltan.h PATH_SUFFIXES trilinos)
+  find_library(ZOLTAN_LIBRARY trilinos_zoltan)
+  if(MPI_CXX_FOUND AND ZOLTAN_INCLUDE_DIR AND ZOLTAN_LIBRARY)
+    set(SEICHE_WITH_MPI ON)
+    find_program(SEICHE_MPIEXEC NAMES mpirun mpiexec)
+  else()
+    message(STATUS "MPI or Zoltan not found: distributed runs are not built")
+  endif()
+endif()
 
 # Warnings apply to our own targets only.
 add_library(seiche_warnings INTERFACE)

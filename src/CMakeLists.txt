@@ -34,6 +34,10 @@ add_library(seiche_core
   seiche/run/simulation.cpp
   seiche/run/threads.cpp
   seiche/run/run_lock.cpp
+  seiche/parallel/comm.cpp
+  seiche/parallel/partition.cpp
+  seiche/parallel/domain.cpp
+  seiche/parallel/distributed_step.cpp
 )
 target_include_directories(seiche_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The instruction-set check runs before any other code and must not itself use what it checks:
@@ -46,6 +50,11 @@ target_link_libraries(seiche_core
   PRIVATE Eigen3::Eigen CGAL::CGAL nanoflann::nanoflann
   PRIVATE seiche_warnings tomlplusplus::tomlplusplus muparser::muparser ${CSV_LIBRARY})
 target_include_directories(seiche_core SYSTEM PRIVATE ${CSV_INCLUDE_DIR})
+if(SEICHE_WITH_MPI)
+  target_compile_definitions(seiche_core PUBLIC SEICHE_WITH_MPI=1)
+  target_link_libraries(seiche_core PRIVATE MPI::MPI_CXX ${ZOLTAN_LIBRARY})
+  target_include_directories(seiche_core SYSTEM PRIVATE ${ZOLTAN_INCLUDE_DIR})
+endif()
 
 # Validation (`seiche validate`): error norms, observed order and GCI, analytical solutions, kernel
 # moments, reference data, the report. The comparison modules, one file per case in

@@ -17,6 +17,7 @@
 #include "seiche/core/isa.hpp"
 #include "seiche/io/case_reader.hpp"
 #include "seiche/io/case_schema.hpp"
+#include "seiche/parallel/comm.hpp"
 #include "seiche/run/progress.hpp"
 #include "seiche/run/simulation.hpp"
 
@@ -40,8 +41,13 @@ int run_command(const std::string& case_file, const seiche::RunOptions& opt) {
   std::signal(SIGTERM, on_signal);
   const seiche::CaseSpec spec = seiche::read_case_file(case_file);
   const std::string dir = opt.output_dir.empty() ? spec.output_dir : opt.output_dir;
-  fmt::print("Seiche {} ({} precision): {} ({}-D) -> {}\n", SEICHE_VERSION, seiche::precision_name, spec.name,
-             spec.dim, dir);
+  const seiche::parallel::Comm& comm = seiche::parallel::Comm::world();
+  if (!comm.root()) {  // the root alone speaks
+    seiche::run_case(spec, opt);
+    return 0;
+  }
+  fmt::print("Seiche {} ({} precision): {} ({}-D) -> {}{}\n", SEICHE_VERSION, seiche::precision_name, spec.name,
+             spec.dim, dir, comm.distributed() ? fmt::format(" on {} MPI ranks", comm.size()) : std::string());
   std::fflush(stdout);
   const seiche::RunSummary s = seiche::run_case(spec, opt);
   fmt::print("Done: t = {:.6g} s in {} steps, {} wall ({:.3f} M particle-steps/s), {} particles ({} fluid), {} removed.\n",
@@ -87,14 +93,44 @@ const CLI::Validator kThreads(
 // --max-memory in GB, as bytes.
 double memory_bytes(double gb) { return gb * 1e9; }
 
+namespace {
+int seiche_main(int argc, char** argv);
+}
+
+// Under an MPI launcher (mpirun -n N seiche run CASE) every rank runs the same command; the root
+// (rank 0) prints and writes. An error on any rank ends every rank (MPI_Abort), with the error's
+// code: a rank left waiting for its peers in a collective call would never end.
 int main(int argc, char** argv) {
+  seiche::parallel::Comm& comm = seiche::parallel::Comm::world();
+  comm.init(&argc, &argv);
+  const int code = seiche_main(argc, argv);
+  if (comm.distributed() && code != 0) {
+    std::fflush(stdout);
+    std::fflush(stderr);
+    comm.abort(code);
+  }
+  comm.finalize();
+  return code;
+}
+
+namespace {
+
+// The messages of a rank other than the root name it.
+std::string rank_prefix() {
+  const seiche::parallel::Comm& comm = seiche::parallel::Comm::world();
+  return comm.distributed() && !comm.root() ? fmt::format("rank {}: ", comm.rank()) : std::string();
+}
+
+int seiche_main(int argc, char** argv) {
   if (const std::string m = seiche::isa_mismatch(); !m.empty()) {
     std::fprintf(stderr, "error: %s\n", m.c_str());
     return 1;
   }
   CLI::App app{"Seiche: smoothed particle hydrodynamics for free-surface flows"};
   app.set_version_flag("--version", std::string("seiche ") + SEICHE_VERSION + " (" + seiche::precision_name +
-                                        " precision, OpenMP, built for " + seiche::compiled_isa() +
+                                        " precision, OpenMP, " +
+                                        (seiche::parallel::built_with_mpi() ? "MPI with Zoltan's RCB" : "no MPI") +
+                                        ", built for " + seiche::compiled_isa() +
                                         "; this processor: " + seiche::cpu_isa() + ")");
   app.require_subcommand(1);
 
@@ -177,7 +213,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) {
       opt.terminal = ::isatty(STDOUT_FILENO) != 0;
-      if (quiet) opt.log = nullptr;
+      if (quiet || !seiche::parallel::Comm::world().root()) opt.log = nullptr;
       opt.max_memory_bytes = memory_bytes(max_memory_gb);
       return run_command(case_file, opt);
     }
@@ -212,16 +248,18 @@ int main(int argc, char** argv) {
       return 0;
     }
   } catch (const seiche::InputError& e) {
-    fmt::print(stderr, "{}\n", e.what());
+    fmt::print(stderr, "{}{}\n", rank_prefix(), e.what());
     return 2;
   } catch (const seiche::RunError& e) {
     std::fflush(stdout);
-    fmt::print(stderr, "\nerror: {}\n", e.what());
+    fmt::print(stderr, "\n{}error: {}\n", rank_prefix(), e.what());
     return 3;
   } catch (const std::exception& e) {
     std::fflush(stdout);
-    fmt::print(stderr, "\nerror: {}\n", e.what());
+    fmt::print(stderr, "\n{}error: {}\n", rank_prefix(), e.what());
     return 1;
   }
   return 0;
 }
+
+}  // namespace

@@ -47,7 +47,7 @@ int CellList<D>::cell_of(const Vec<D>& x) const {
 }
 
 template <int D>
-void CellList<D>::bin(const std::vector<Vec<D>>& pos, std::vector<std::uint32_t>& perm) {
+void CellList<D>::bin(const std::vector<Vec<D>>& pos, std::vector<std::uint32_t>& perm, const std::vector<std::uint32_t>* key) {
   const std::size_t n = pos.size();
   cell_.resize(n);
   perm.resize(n);
@@ -93,6 +93,22 @@ void CellList<D>::bin(const std::vector<Vec<D>>& pos, std::vector<std::uint32_t>
     }
 #pragma omp barrier
     for (std::size_t i = i0; i < i1; ++i) perm[cnt[cell_[i]]++] = static_cast<std::uint32_t>(i);
+#pragma omp barrier
+    if (key) {  // each cell's few particles by key (insertion sort), this thread's share of the cells
+      const std::uint32_t* K = key->data();
+      for (std::size_t c = c0; c < c1; ++c) {
+        const std::uint32_t b0 = start_[c], b1 = c + 1 < nc ? start_[c + 1] : static_cast<std::uint32_t>(n);
+        for (std::uint32_t j = b0 + 1; j < b1; ++j) {
+          const std::uint32_t v = perm[j];
+          std::uint32_t m = j;
+          while (m > b0 && K[perm[m - 1]] > K[v]) {
+            perm[m] = perm[m - 1];
+            --m;
+          }
+          perm[m] = v;
+        }
+      }
+    }
   }
   start_[nc] = static_cast<std::uint32_t>(n);
 }

@@ -31,8 +31,12 @@ class CellList {
              int reach = 1);
 
   // Computes each particle's cell and the stable permutation that sorts particles by cell.
-  // Call ps.permute(perm) next; cell ranges then refer to the sorted order.
-  void bin(const std::vector<Vec<D>>& pos, std::vector<std::uint32_t>& perm);
+  // Call ps.permute(perm) next; cell ranges then refer to the sorted order. With `key` (the
+  // particles' identities), particles of one cell are ordered by key: the order, and so every sum
+  // over neighbours, is then a function of the particles alone, not of the order they came in
+  // (a distributed run's ranks hold them in another order than one process).
+  void bin(const std::vector<Vec<D>>& pos, std::vector<std::uint32_t>& perm,
+           const std::vector<std::uint32_t>* key = nullptr);
 
   int cell_of(const Vec<D>& x) const;
   std::uint32_t begin(int c) const { return start_[c]; }

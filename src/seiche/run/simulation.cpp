@@ -19,6 +19,7 @@
 #include "seiche/io/csv_table.hpp"
 #include "seiche/io/lowpass.hpp"
 #include "seiche/io/probes.hpp"
+#include "seiche/parallel/distributed_step.hpp"
 #include "seiche/io/vtu_writer.hpp"
 #include "seiche/run/progress.hpp"
 #include "seiche/run/threads.hpp"
@@ -217,7 +218,8 @@ Simulation<D>::Simulation(const CaseSpec& spec, const RunOptions& opt)
   rs_.integrator.dt_max = spec_.dt_max;
   rs_.integrator.verlet_euler_every = spec_.verlet_euler_every;
   rs_.settings = restart_settings(spec_);
-  if (opt_.write_outputs) claim_output_dir();
+  writer_ = parallel::Comm::world().root();  // of a distributed run, the root alone writes
+  if (opt_.write_outputs && writer_) claim_output_dir();
 
   if (opt_.restart) {
     RunState saved;
@@ -276,15 +278,26 @@ Simulation<D>::Simulation(const CaseSpec& spec, const RunOptions& opt)
     remove_escaped();
     rs_.initial_mass = fluid_mass();
   }
-  sort_particles();
+  if (parallel::Comm::world().distributed()) {
+    // Every rank built (or read) the whole set; each keeps its part and a halo two supports wide
+    // (plus a particle spacing for the motion of a step).
+    refuse_distributed();
+    domain_ = std::make_unique<parallel::Domain<D>>(parallel::Comm::world(), 2 * support() + spec_.dp, lo_, hi_, periodic);
+    out_cells_ = cells_;
+    domain_->distribute(ps_);
+    domain_->rebuild(ps_, cells_, perm_, scratch_, derived_fields_);
+  } else {
+    sort_particles();
+  }
   if (!opt_.restart) {
     // Pressures and wall states of the initial condition, for the first frame and probes; the
     // leapfrog integrator takes its first step from these rates.
     rs_.integrator.limits = std::visit([&](const auto& s) { return s.evaluate(cells_, ps_, rs_.time); }, scheme_);
+    if (domain_) rs_.integrator.limits = domain_->reduce(rs_.integrator.limits, ps_);
     rs_.integrator.rates_valid = true;
     check_time_step();
   }
-  if (opt_.write_outputs) open_outputs();
+  if (opt_.write_outputs && writer_) open_outputs();
 }
 
 template <int D>
@@ -396,13 +409,13 @@ void Simulation<D>::open_outputs() {
 template <int D>
 void Simulation<D>::sort_particles() {
   const auto t0 = Clock::now();
-  cells_.bin(ps_.pos, perm_);
+  cells_.bin(ps_.pos, perm_, &ps_.id);  // within a cell by identity: sums independent of the history of the order
   ps_.permute(perm_, scratch_, derived_fields_);
   times_.neighbor += seconds_since(t0);
 }
 
 template <int D>
-void Simulation<D>::remove_escaped() {
+std::uint64_t Simulation<D>::remove_escaped() {
   const std::size_t n = ps_.size();
   // Periodic wrap first, then removal of what left the domain on the other axes.
   std::size_t out = 0;
@@ -419,7 +432,7 @@ void Simulation<D>::remove_escaped() {
       }
     }
   }
-  if (out == 0) return;
+  if (out == 0) return 0;
   std::vector<std::uint8_t> keep(n, 1);
   std::uint64_t removed = 0;
   std::size_t first = n;  // the first particle removed, whose place the log names
@@ -439,7 +452,8 @@ void Simulation<D>::remove_escaped() {
                rs_.time, removed, rs_.removed + removed, where, double(norm(ps_.vel[first])));
   }
   ps_.compact(keep);
-  rs_.removed += removed;
+  if (!domain_) rs_.removed += removed;
+  return removed;
 }
 
 template <int D>
@@ -529,6 +543,15 @@ double Simulation<D>::fluid_mass() const {
 
 template <int D>
 void Simulation<D>::check_state(double dt) const {
+  std::string reason = unstable_reason(dt);
+  if (domain_) reason = domain_->comm().first_message(reason);  // every rank stops, with the first rank's reason
+  if (reason.empty()) return;
+  throw RunError(fmt::format("the run became unstable at step {}, t = {:.6g} s: {}. {}; a smaller time.cfl or sph.dp may help.",
+                             rs_.integrator.step, rs_.time, reason, checkpoint_note()));
+}
+
+template <int D>
+std::string Simulation<D>::unstable_reason(double dt) const {
   std::vector<double> c0;  // each material's
   for (const auto& m : spec_.materials()) c0.push_back(m.c0);
   const std::size_t n = ps_.size();
@@ -538,7 +561,7 @@ void Simulation<D>::check_state(double dt) const {
   for (std::size_t i = 0; i < n; ++i) {
     const bool ok = all_finite(ps_.pos[i]) && all_finite(ps_.vel[i]) && std::isfinite(ps_.rho[i]) && ps_.rho[i] > 0 &&
                     (!ps_.is_fluid(i) || norm(ps_.vel[i]) <= c0[ps_.material[i]]);
-    if (!ok) bad = std::min(bad, i);
+    if (!ok && (!domain_ || domain_->owned(i))) bad = std::min(bad, i);  // a halo copy is its owner's to judge
   }
   const char* what = "";
   if (bad < n) {
@@ -556,9 +579,7 @@ void Simulation<D>::check_state(double dt) const {
     reason = fmt::format("{} particle {} (id {}) has {}: x = {}, u = {}, rho = {:.6g}", kind_name(ps_.kind[bad]), bad,
                          ps_.id[bad], what, vec_text<D>(ps_.pos[bad]), vec_text<D>(ps_.vel[bad]), ps_.rho[bad]);
   }
-  if (reason.empty()) return;
-  throw RunError(fmt::format("the run became unstable at step {}, t = {:.6g} s: {}. {}; a smaller time.cfl or sph.dp may help.",
-                             rs_.integrator.step, rs_.time, reason, checkpoint_note()));
+  return reason;
 }
 
 template <int D>
@@ -607,6 +628,7 @@ double Simulation<D>::initial_time_step() {
 
 template <int D>
 double Simulation<D>::step() {
+  if (domain_) return distributed_step();
   const Wcsph<D>* wcsph = std::get_if<Wcsph<D>>(&scheme_);
   if (wcsph && spec_.filter_every > 0 && rs_.integrator.step > 0 &&
       rs_.integrator.step % static_cast<std::uint64_t>(spec_.filter_every) == 0)
@@ -646,6 +668,82 @@ double Simulation<D>::step() {
   times_.neighbor += seconds_since(t1);
   sort_particles();
   return dt;
+}
+
+// A step on one rank of a distributed run: as step() for what a distributed run may hold, the halo
+// brought up to date before each pass that reads neighbours, the particles moved to their new
+// ranks at the end.
+template <int D>
+double Simulation<D>::distributed_step() {
+  const Wcsph<D>& wcsph = std::get<Wcsph<D>>(scheme_);
+  if (spec_.filter_every > 0 && rs_.integrator.step > 0 &&
+      rs_.integrator.step % static_cast<std::uint64_t>(spec_.filter_every) == 0) {
+    wcsph.density_filter(cells_, ps_);
+    domain_->touched();
+  }
+  const double inside0 = times_.pairs + times_.boundary + times_.integration;
+  const auto t0 = Clock::now();
+  const double dt = parallel::integrate_distributed_step(spec_.integrator, rs_.integrator, wcsph, *domain_, cells_, ps_, rs_.time);
+  rs_.time += dt;
+  times_.integration += seconds_since(t0) - (times_.pairs + times_.boundary + times_.integration - inside0);
+  if (shifting_.model != ShiftingModel::None) {
+    ScopedTimer timer(&times_.pairs);
+    domain_->refresh(ps_);
+    shift_particles(cells_, ps_, shifting_, dt);
+  }
+  apply_damping(spec_.damping, ps_, dt);
+  check_state(dt);
+  const auto t1 = Clock::now();
+  domain_->drop_halos(ps_);
+  rs_.removed += domain_->comm().sum(remove_escaped());
+  domain_->rebuild(ps_, cells_, perm_, scratch_, derived_fields_);
+  times_.neighbor += seconds_since(t1);
+  return dt;
+}
+
+// What a run over several ranks does not do yet, refused before it starts (every rank reads the
+// same case and refuses alike).
+template <int D>
+void Simulation<D>::refuse_distributed() const {
+  const int ranks = parallel::Comm::world().size();
+  auto refuse = [&](const std::string& key, const std::string& what) {
+    throw InputError(spec_.place_of(key), fmt::format("{} runs on one MPI rank only, and this run has {}: {}; run it "
+                                                      "without mpirun (or with -n 1)",
+                                                      what, ranks, "its distributed form is not built yet"));
+  };
+  if (isph()) refuse("formulation.scheme", "ISPH (formulation.scheme = \"isph\"), whose pressure solve is global,");
+  if (!open_.empty()) refuse("open_boundary", "a case with open boundaries");
+  if (!bodies_.empty()) refuse("geometry", "a case with floating bodies");
+  if (wcsph() && wcsph()->any_moving_wall()) refuse("geometry", "a case with moving walls or paddles");
+  if (spec_.turbulence.model != TurbulenceModel::None) refuse("turbulence.model", "a turbulence model");
+  if (spec_.probe_forces) refuse("probes.forces", "the loads on wall blocks (probes.forces)");
+}
+
+// An output of the whole particle set: on one rank, the set itself; on several, every rank's
+// owned particles gathered on the root (by identity, then sorted by cell as a run sorts them),
+// the output written there, the root's own part put back.
+template <int D>
+template <class F>
+void Simulation<D>::on_whole_set(F&& f) {
+  if (!domain_) {
+    f();
+    return;
+  }
+  ParticleSet<D> whole = domain_->gather(ps_);
+  if (!writer_) return;
+  std::swap(ps_, whole);
+  std::swap(cells_, out_cells_);
+  struct Restore {
+    Simulation& s;
+    ParticleSet<D>& part;
+    ~Restore() {
+      std::swap(s.ps_, part);
+      std::swap(s.cells_, s.out_cells_);
+    }
+  } restore{*this, whole};
+  cells_.bin(ps_.pos, out_perm_, &ps_.id);
+  ps_.permute(out_perm_, scratch_);
+  f();
 }
 
 // Absorbing paddles (boundaries/absorbing_paddle.hpp): each one's correction velocity over the
@@ -932,25 +1030,27 @@ void Simulation<D>::observe(Final final) {
   // A stopped run writes only its checkpoint: a frame at the stop time would not be in the
   // series of a run that was never stopped, and its restart would not match that run.
   const bool at_end = final == Final::End, stopped = final == Final::Stopped;
-  if (!stopped && (rs_.time >= rs_.next_frame - eps || (at_end && (rs_.frames.empty() || rs_.frames.back().time < rs_.time)))) {
-    write_frame();
-    rs_.next_frame = next_output_time(rs_.time, spec_.frame_interval, eps);
-  }
-  if (!stopped && rs_.time >= rs_.next_probe - eps) {
-    sample_probes();
-    rs_.next_probe = next_output_time(rs_.time, spec_.probe_interval, eps);
-  }
-  if (rs_.time >= rs_.next_checkpoint - eps || final != Final::No) {
-    if (rs_.time >= rs_.next_checkpoint - eps) rs_.next_checkpoint = next_output_time(rs_.time, spec_.checkpoint_interval, eps);
-    write_checkpoint_now();
-  }
+  std::vector<char> due = {
+      !stopped && (rs_.time >= rs_.next_frame - eps || (at_end && (rs_.frames.empty() || rs_.frames.back().time < rs_.time))),
+      !stopped && rs_.time >= rs_.next_probe - eps, rs_.time >= rs_.next_checkpoint - eps || final != Final::No};
+  if (domain_) domain_->comm().broadcast(due);  // the root's outputs decide: every rank gathers for them
+  if (due[0]) rs_.next_frame = next_output_time(rs_.time, spec_.frame_interval, eps);
+  if (due[1]) rs_.next_probe = next_output_time(rs_.time, spec_.probe_interval, eps);
+  if (due[2] && rs_.time >= rs_.next_checkpoint - eps)
+    rs_.next_checkpoint = next_output_time(rs_.time, spec_.checkpoint_interval, eps);
+  if (due[0] || due[1] || due[2])
+    on_whole_set([&] {
+      if (due[0]) write_frame();
+      if (due[1]) sample_probes();
+      if (due[2]) write_checkpoint_now();
+    });
   times_.output += seconds_since(t0);
 }
 
 template <int D>
 RunSummary Simulation<D>::run() {
   // A stop asked for during set-up (Ctrl-C while the particles were built) is honoured here.
-  if (g_stop)
+  if (domain_ ? domain_->comm().any(g_stop) : bool(g_stop))
     throw RunError(fmt::format("stopped on request during set-up, before the first step{}",
                                opt_.restart ? "; the checkpoint is unchanged" : ""));
   RunSummary sum;
@@ -964,11 +1064,11 @@ RunSummary Simulation<D>::run() {
   const double eps = 1e-12 * end_time_;
   bool stopped = false;
   while (rs_.time < end_time_ - eps) {
-    if (g_stop) {
+    if (domain_ ? domain_->comm().any(g_stop) : bool(g_stop)) {  // a stop on any rank stops every rank
       stopped = true;
       break;
     }
-    const std::size_t n = ps_.size();
+    const std::size_t n = domain_ ? domain_->global_count() : ps_.size();
     // The last step ends at case.end_time, not up to a step past it. A pause at --end-time
     // stops at the first step at or past it instead, with the steps of an unpaused run, so that
     // its --restart continues exactly as if it had never stopped.
@@ -980,7 +1080,7 @@ RunSummary Simulation<D>::run() {
     particle_steps += n;
     ++sum.steps;
     observe(Final::No);
-    progress.update(rs_.time, rs_.integrator.step, dt, particle_steps, ps_.size());
+    progress.update(rs_.time, rs_.integrator.step, dt, particle_steps, domain_ ? domain_->global_count() : ps_.size());
   }
   rs_.integrator.dt_max = spec_.dt_max;
   observe(stopped ? Final::Stopped : Final::End);
@@ -988,8 +1088,9 @@ RunSummary Simulation<D>::run() {
   sum.wall_seconds = seconds_since(wall0);
   sum.sim_time = rs_.time;
   sum.particle_steps = particle_steps;
-  sum.particles = ps_.size();
-  for (std::size_t i = 0; i < ps_.size(); ++i) sum.fluid_particles += ps_.is_fluid(i);
+  sum.particles = domain_ ? domain_->global_count() : ps_.size();
+  for (std::size_t i = 0; i < ps_.size(); ++i) sum.fluid_particles += ps_.is_fluid(i) && (!domain_ || domain_->owned(i));
+  if (domain_) sum.fluid_particles = domain_->comm().sum(static_cast<std::uint64_t>(sum.fluid_particles));
   sum.removed = rs_.removed;
   if (stopped)
     throw RunError(fmt::format("stopped on request at t = {:.6g} s (step {}); a checkpoint was written: continue with --restart",

@@ -16,6 +16,7 @@
 #include "seiche/io/checkpoint.hpp"
 #include "seiche/io/csv_series.hpp"
 #include "seiche/neighbors/cell_list.hpp"
+#include "seiche/parallel/domain.hpp"
 #include "seiche/particles/particle_set.hpp"
 #include "seiche/run/run_lock.hpp"
 #include "seiche/schemes/isph.hpp"
@@ -83,12 +84,19 @@ class Simulation {
 
  private:
   void sort_particles();
-  void remove_escaped();
+  std::uint64_t remove_escaped();  // returns how many left the domain (one rank: added to the run's count)
   void setup_open_boundaries();
   void setup_bodies();  // the zones' buffers at the start, and the checks of their place
   void pass_open_boundaries(double dt);  // after a step: what crossed them
   double fluid_mass() const;
   void check_state(double dt) const;
+  std::string unstable_reason(double dt) const;  // empty while the state is sane
+  // A distributed run (parallel/domain.hpp): what it cannot do yet is refused; its step; the
+  // whole particle set on the root for an output `f` (every rank calls it).
+  void refuse_distributed() const;
+  double distributed_step();
+  template <class F>
+  void on_whole_set(F&& f);
   void check_time_step() const;  // InputError when the initial step cannot run
   enum class Final { No, End, Stopped };  // an ordinary step, the run's end, a stop on request
   void observe(Final final);
@@ -127,6 +135,12 @@ class Simulation {
   std::vector<char> overtop_warned_;  // per block: water beyond its open face was reported  // each pressure probe's points (a sensor's face)
   std::vector<double> paddle_v_;  // absorbing paddles: each block's correction velocity over the present step
   std::unique_ptr<RunLock> lock_;  // the output directory, for this run alone
+  // A run over several MPI ranks: this rank's part and halo; the root writes every output, of the
+  // whole set gathered from the ranks (sorted into out_cells_).
+  std::unique_ptr<parallel::Domain<D>> domain_;
+  bool writer_ = true;
+  CellList<D> out_cells_;
+  std::vector<std::uint32_t> out_perm_;
 };
 
 // Builds and runs the case in its dimension.
