@@ -8,6 +8,8 @@ packages=(
   libcli11-dev                     # the command line
   libfmt-dev                       # formatting of messages and files
   libeigen3-dev                    # sparse linear algebra (ISPH pressure Poisson equation)
+  libopenmpi-dev openmpi-bin       # runs over several ranks and machines (MPI), mpirun for them and their tests
+  libtrilinos-zoltan-dev           # Zoltan's recursive coordinate bisection: which rank owns which part of the domain
   libcgal-dev                      # triangle meshes as geometry: STL/OBJ reading, AABB distances, inside tests
   libnanoflann-dev                 # k-d tree: the distance to the nearest wall (mixing-length turbulence)
   libmuparser-dev                  # expressions of x, y, z in case files (initial fields)

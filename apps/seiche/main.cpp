@@ -23,6 +23,8 @@
 
 namespace {
 
+volatile std::sig_atomic_t g_signal_note = 1;  // ranks other than the root of a distributed run leave it to the root
+
 void on_signal(int) {
   seiche::request_stop();
   std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C kills at once
@@ -30,6 +32,7 @@ void on_signal(int) {
   static const char note[] =
       "\nStopping: the run ends after the present step with a checkpoint (continue with --restart); a second Ctrl-C "
       "kills it at once, keeping the last checkpoint written before.\n";
+  if (!g_signal_note) return;
   const ssize_t w = ::write(STDERR_FILENO, note, sizeof note - 1);  // async-signal-safe, unlike fmt
   static_cast<void>(w);
 }
@@ -37,6 +40,7 @@ void on_signal(int) {
 int run_command(const std::string& case_file, const seiche::RunOptions& opt) {
   // Ctrl-C from here on stops the run cleanly: during set-up too, where it is honoured before the
   // first step (Simulation::run).
+  g_signal_note = seiche::parallel::Comm::world().root() ? 1 : 0;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const seiche::CaseSpec spec = seiche::read_case_file(case_file);
@@ -95,7 +99,8 @@ double memory_bytes(double gb) { return gb * 1e9; }
 
 namespace {
 int seiche_main(int argc, char** argv);
-}
+bool g_agreed_error = false;  // the error that ended the command was raised by every rank together
+}  // namespace
 
 // Under an MPI launcher (mpirun -n N seiche run CASE) every rank runs the same command; the root
 // (rank 0) prints and writes. An error on any rank ends every rank (MPI_Abort), with the error's
@@ -104,7 +109,7 @@ int main(int argc, char** argv) {
   seiche::parallel::Comm& comm = seiche::parallel::Comm::world();
   comm.init(&argc, &argv);
   const int code = seiche_main(argc, argv);
-  if (comm.distributed() && code != 0) {
+  if (comm.distributed() && code != 0 && !g_agreed_error) {
     std::fflush(stdout);
     std::fflush(stderr);
     comm.abort(code);
@@ -250,6 +255,11 @@ int seiche_main(int argc, char** argv) {
   } catch (const seiche::InputError& e) {
     fmt::print(stderr, "{}{}\n", rank_prefix(), e.what());
     return 2;
+  } catch (const seiche::AgreedRunError& e) {
+    g_agreed_error = true;
+    std::fflush(stdout);
+    if (seiche::parallel::Comm::world().root()) fmt::print(stderr, "\nerror: {}\n", e.what());
+    return 3;
   } catch (const seiche::RunError& e) {
     std::fflush(stdout);
     fmt::print(stderr, "\n{}error: {}\n", rank_prefix(), e.what());

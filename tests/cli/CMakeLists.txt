@@ -39,3 +39,10 @@ add_test(NAME cli.restart_exact COMMAND ${SEICHE_PYTHON} ${CLI_DIR}/restart_exac
 set_tests_properties(cli.bad_input cli.vtu_meshio cli.docs_current cli.interrupt_and_restart cli.unstable_run cli.bench_json
   cli.initial_fields cli.check_formulations cli.validate_formulation cli.validate_level_budget cli.hostile_input cli.restart_exact PROPERTIES
   LABELS cli ENVIRONMENT "OMP_NUM_THREADS=1")
+
+# Runs over MPI ranks (mpirun --oversubscribe): the same bytes on 1, 2 and 3 ranks as in one
+# process, a stop on 3 ranks continued on 2, kill -9 of a rank, the refusals.
+if(SEICHE_WITH_MPI)
+  add_test(NAME cli.mpi_ranks COMMAND ${SEICHE_PYTHON} ${CLI_DIR}/mpi_test.py ${SEICHE_BIN} ${PROJECT_SOURCE_DIR} ${SEICHE_MPIEXEC})
+  set_tests_properties(cli.mpi_ranks PROPERTIES LABELS cli TIMEOUT 900)
+endif()

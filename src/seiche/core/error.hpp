@@ -31,4 +31,11 @@ class RunError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A RunError that every rank of a distributed run raises together, at the same step (a stop on
+// request, an unstable state the ranks found together): the ranks end in order, not by MPI_Abort.
+class AgreedRunError : public RunError {
+ public:
+  using RunError::RunError;
+};
+
 }  // namespace seiche

@@ -546,7 +546,7 @@ void Simulation<D>::check_state(double dt) const {
   std::string reason = unstable_reason(dt);
   if (domain_) reason = domain_->comm().first_message(reason);  // every rank stops, with the first rank's reason
   if (reason.empty()) return;
-  throw RunError(fmt::format("the run became unstable at step {}, t = {:.6g} s: {}. {}; a smaller time.cfl or sph.dp may help.",
+  throw AgreedRunError(fmt::format("the run became unstable at step {}, t = {:.6g} s: {}. {}; a smaller time.cfl or sph.dp may help.",
                              rs_.integrator.step, rs_.time, reason, checkpoint_note()));
 }
 
@@ -711,7 +711,7 @@ void Simulation<D>::refuse_distributed() const {
                                                       "without mpirun (or with -n 1)",
                                                       what, ranks, "its distributed form is not built yet"));
   };
-  if (isph()) refuse("formulation.scheme", "ISPH (formulation.scheme = \"isph\"), whose pressure solve is global,");
+  if (isph()) refuse("sph.scheme", "ISPH (sph.scheme = \"isph\"), whose pressure solve is global,");
   if (!open_.empty()) refuse("open_boundary", "a case with open boundaries");
   if (!bodies_.empty()) refuse("geometry", "a case with floating bodies");
   if (wcsph() && wcsph()->any_moving_wall()) refuse("geometry", "a case with moving walls or paddles");
@@ -1051,7 +1051,7 @@ template <int D>
 RunSummary Simulation<D>::run() {
   // A stop asked for during set-up (Ctrl-C while the particles were built) is honoured here.
   if (domain_ ? domain_->comm().any(g_stop) : bool(g_stop))
-    throw RunError(fmt::format("stopped on request during set-up, before the first step{}",
+    throw AgreedRunError(fmt::format("stopped on request during set-up, before the first step{}",
                                opt_.restart ? "; the checkpoint is unchanged" : ""));
   RunSummary sum;
   sum.output_dir = dir_;
@@ -1093,7 +1093,7 @@ RunSummary Simulation<D>::run() {
   if (domain_) sum.fluid_particles = domain_->comm().sum(static_cast<std::uint64_t>(sum.fluid_particles));
   sum.removed = rs_.removed;
   if (stopped)
-    throw RunError(fmt::format("stopped on request at t = {:.6g} s (step {}); a checkpoint was written: continue with --restart",
+    throw AgreedRunError(fmt::format("stopped on request at t = {:.6g} s (step {}); a checkpoint was written: continue with --restart",
                                rs_.time, rs_.integrator.step));
   return sum;
 }

@@ -1,0 +1,161 @@
+#!/usr/bin/env python3
+"""Runs over several MPI ranks (docs/user-guide.md, "Runs on several ranks"): the same case on 1, 2
+and 3 ranks writes the same bytes (every frame, the PVD, every probe series) as one process, for
+WCSPH, Riemann SPH with shifting, a 3-D case and a periodic channel; a run stopped by Ctrl-C on
+3 ranks and continued on 2 ends with the bytes of a run never stopped; kill -9 of one rank ends
+every rank, leaves the last checkpoint whole, and a restart on one process from it ends like the
+uninterrupted run; what cannot run distributed yet is refused with the key and the reason.
+Arguments: seiche, source directory, mpirun."""
+import filecmp, os, signal, subprocess, sys, tempfile, time
+
+seiche, src, mpirun = sys.argv[1], sys.argv[2], sys.argv[3]
+env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+           OMPI_MCA_rmaps_base_oversubscribe="1")
+
+def case_text(path, edits, extra=""):
+    text = open(os.path.join(src, path)).read()
+    for a, b in edits:
+        assert a in text, (path, a)
+        text = text.replace(a, b)
+    return text + extra
+
+DAM = [("dp = 0.005", "dp = 0.02"), ("end_time = 1.4", "end_time = 0.6"), ("interval = 1e-4", "interval = 1e-3"),
+       ("min = [-0.05, -0.05]", "min = [-0.1, -0.1]"), ("max = [1.67, 1.0]", "max = [1.72, 1.0]")]
+CASES = {
+    # WCSPH as shipped (Fourtakas diffusion, Adami walls), past the impact on the far wall.
+    "wcsph": case_text("cases/dam_break_2d.toml", DAM),
+    # Riemann SPH with Lind's shifting (a pass that reads the neighbours' free-surface flags).
+    "riemann_shifting": case_text("cases/dam_break_2d.toml", DAM + [
+        ('density_diffusion = "fourtakas"\ndelta = 0.1', 'density_diffusion = "none"\nscheme = "riemann"')],
+        '\n[shifting]\nmodel = "lind"\n'),
+    # 3-D, with a post in the tank and a sensor on it.
+    "3d": case_text("cases/dam_break_3d.toml", [("end_time = 1.0", "end_time = 0.12"), ("dp = 0.02", "dp = 0.04"),
+                                                ("min = [-0.08, -0.08, -0.08]", "min = [-0.16, -0.16, -0.16]"),
+                                                ("max = [1.68, 0.75, 0.8]", "max = [1.76, 0.83, 0.8]")]),
+}
+CASES["periodic"] = """[case]
+name = "channel"
+dimension = 2
+end_time = 0.3
+[fluid]
+max_speed = 0.5
+viscosity = "laminar"
+kinematic_viscosity = 1e-3
+[sph]
+dp = 0.02
+[physics]
+gravity = [1.0, -9.81]
+[walls]
+model = "adami"
+[domain]
+min = [0.0, -0.1]
+max = [0.6, 0.5]
+periodic = ["x"]
+[[geometry]]
+shape = "box"
+kind = "wall"
+min = [0.0, -0.08]
+max = [0.6, 0.0]
+[[geometry]]
+shape = "box"
+kind = "fluid"
+min = [0.0, 0.0]
+max = [0.6, 0.3]
+[output]
+frame_interval = 0.05
+[probes]
+interval = 0.005
+[[probes.pressure]]
+name = "bed"
+position = [0.3, 0.01]
+[[probes.level]]
+name = "surface"
+position = [0.05, 0.0]
+"""
+
+def tree(d):
+    out = []
+    for root, _, files in os.walk(d):
+        for f in files:
+            # The checkpoint's fields that every step recomputes before reading them (the
+            # rates of the last step, say) are left in whatever order a sort left them: the
+            # checkpoint is compared by what a restart from it does (below), not byte for byte.
+            if f not in (".seiche.lock", "checkpoint.bin", "case.toml"):
+                out.append(os.path.relpath(os.path.join(root, f), d))
+    return sorted(out)
+
+def same_bytes(a, b, what):
+    ta, tb = tree(a), tree(b)
+    assert ta == tb, f"{what}: files differ:\n{sorted(set(ta) ^ set(tb))}"
+    _, mismatch, errors = filecmp.cmpfiles(a, b, ta, shallow=False)
+    assert not mismatch and not errors, f"{what}: these files differ byte for byte: {mismatch + errors}"
+    return len(ta)
+
+def run(args, ranks=None, timeout=600):
+    cmd = ([mpirun, "--oversubscribe", "-n", str(ranks)] if ranks else []) + [seiche, "run", "-q"] + args
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, env=env)
+
+def wait_for(path, p, seconds=300):
+    deadline = time.time() + seconds
+    while not os.path.exists(path):
+        assert time.time() < deadline and p.poll() is None, f"the run did not get to {path}"
+        time.sleep(0.05)
+
+with tempfile.TemporaryDirectory() as top:
+    for name, text in CASES.items():
+        path = os.path.join(top, name + ".toml")
+        open(path, "w").write(text)
+        one = os.path.join(top, name + "_one")
+        r = run([path, "-o", one])
+        assert r.returncode == 0, r.stderr
+        for ranks in (1, 2, 3):
+            d = os.path.join(top, f"{name}_{ranks}")
+            r = run([path, "-o", d], ranks)
+            assert r.returncode == 0, (name, ranks, r.stdout, r.stderr)
+            if ranks > 1:
+                assert f"on {ranks} MPI ranks" in r.stdout, r.stdout
+            n = same_bytes(one, d, f"{name} on {ranks} rank(s)")
+        print(f"ok: {name}: 1, 2 and 3 ranks write the bytes of one process ({n} files)")
+
+    path = os.path.join(top, "wcsph.toml")
+    one = os.path.join(top, "wcsph_one")
+    # Ctrl-C (mpirun passes SIGINT to every rank) on 3 ranks, --restart on 2.
+    d = os.path.join(top, "stopped")
+    p = subprocess.Popen([mpirun, "--oversubscribe", "-n", "3", seiche, "run", "-q", path, "-o", d],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    wait_for(os.path.join(d, "frames", "dam_break_2d_000010.vtu"), p)
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=120)
+    assert p.returncode != 0 and "stopped on request" in err, (p.returncode, err)
+    assert err.count("stopped on request") == 1, err  # said once, by the root
+    assert "MPI_ABORT" not in err, err  # the ranks ended together, in order
+    r = run([path, "-o", d, "--restart"], 2)
+    assert r.returncode == 0, r.stderr
+    n = same_bytes(one, d, "stopped on 3 ranks, continued on 2")
+    print(f"ok: stopped on 3 ranks and continued on 2: the bytes of the uninterrupted run ({n} files)")
+
+    # kill -9 of one rank: every rank ends, the checkpoint is whole and restarts on one process.
+    d = os.path.join(top, "killed")
+    p = subprocess.Popen([mpirun, "--oversubscribe", "-n", "2", seiche, "run", "-q", path, "-o", d],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    wait_for(os.path.join(d, "frames", "dam_break_2d_000012.vtu"), p)  # past the first checkpoint (t = 0.1 s)
+    ranks = subprocess.run(["pgrep", "-P", str(p.pid)], capture_output=True, text=True).stdout.split()
+    assert len(ranks) == 2, ranks
+    os.kill(int(ranks[-1]), signal.SIGKILL)
+    p.communicate(timeout=120)
+    assert p.returncode != 0, p.returncode
+    for pid in ranks:
+        assert not os.path.exists(f"/proc/{pid}") or open(f"/proc/{pid}/stat").read().split()[2] == "Z", f"rank {pid} still runs"
+    assert os.path.exists(os.path.join(d, "checkpoint.bin")) and not os.path.exists(os.path.join(d, "checkpoint.bin.tmp"))
+    r = run([path, "-o", d, "--restart"])
+    assert r.returncode == 0, r.stderr
+    n = same_bytes(one, d, "one rank killed, continued on one process")
+    print(f"ok: kill -9 of one rank ended both; the restart on one process gives the uninterrupted run's bytes ({n} files)")
+
+    # What is not distributed yet: refused before the first step, naming the key.
+    isph = os.path.join(top, "isph.toml")
+    open(isph, "w").write(CASES["wcsph"].replace('density_diffusion = "fourtakas"\ndelta = 0.1', 'scheme = "isph"')
+                          .replace('integrator = "symplectic"\n', ''))
+    r = run([isph, "-o", os.path.join(top, "isph")], 2)
+    assert r.returncode != 0 and "key 'sph.scheme'" in r.stderr and "runs on one MPI rank only" in r.stderr, r.stderr
+    print("ok: ISPH on 2 ranks is refused:", r.stderr.strip().splitlines()[0][:160])
