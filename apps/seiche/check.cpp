@@ -10,6 +10,7 @@
 #include "seiche/geometry/lattice_fill.hpp"
 #include "seiche/geometry/particle_estimate.hpp"
 #include "seiche/run/progress.hpp"
+#include "seiche/parallel/comm.hpp"
 #include "seiche/run/simulation.hpp"
 
 namespace seiche::app {
@@ -76,13 +77,21 @@ int check_dim(const CaseSpec& spec, const CheckOptions& copt, std::FILE* out) {
   }
   Simulation<D> sim(spec, opt);
   auto& ps = sim.particles();
-  std::size_t fluid = 0, buffer = 0;
+  // Under mpirun each rank holds its part: counts are summed over the ranks' own particles.
+  const parallel::Comm& comm = parallel::Comm::world();
+  auto over_ranks = [&](std::size_t v) { return static_cast<std::size_t>(comm.sum(static_cast<std::uint64_t>(v))); };
+  std::size_t fluid = 0, buffer = 0, owned_here = 0;
   for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (!sim.owned(i)) continue;
     fluid += ps.is_fluid(i);
     buffer += ps.kind[i] == static_cast<std::uint8_t>(Kind::Buffer);
+    ++owned_here;
   }
+  fluid = over_ranks(fluid);
+  buffer = over_ranks(buffer);
   const double dt = sim.initial_time_step();
-  const std::size_t n = ps.size();
+  const std::size_t n = over_ranks(owned_here);
+  const std::optional<parallel::DecompositionStats> parts = sim.decomposition();
   // The particle fields, the staged arrays of the pair passes, the cell index and permutation of
   // each particle, and the sort's scratch (one array of each field type); plus the cells.
   const std::size_t scratch = sizeof(Vec<D>) + sizeof(real) + 1 + 2 + 4;
@@ -106,8 +115,8 @@ int check_dim(const CaseSpec& spec, const CheckOptions& copt, std::FILE* out) {
     const auto t0 = std::chrono::steady_clock::now();
     double elapsed = 0;
     std::uint64_t particle_steps = 0;
-    while (timed < 50 && (timed < 3 || elapsed < 1.0)) {
-      particle_steps += sim.particles().size();
+    while (timed < 50 && (timed < 3 || comm.max(elapsed) < 1.0)) {  // the ranks stop together
+      particle_steps += n;
       sim.step();
       ++timed;
       elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -133,7 +142,9 @@ int check_dim(const CaseSpec& spec, const CheckOptions& copt, std::FILE* out) {
     for (std::size_t k = 0; k < mats.size(); ++k) {
       std::size_t nf = 0, nw = 0;
       for (std::size_t i = 0; i < ps.size(); ++i)
-        if (ps.material[i] == k) (ps.is_fluid(i) ? nf : nw) += 1;
+        if (ps.material[i] == k && sim.owned(i)) (ps.is_fluid(i) ? nf : nw) += 1;
+      nf = over_ranks(nf);
+      nw = over_ranks(nw);
       fmt::print(out, "material {}  \"{}\": rho0 {:.6g} kg/m^3, c0 {:.6g} m/s, gamma {:.3g}, p_b {:.6g} Pa; {} fluid, {} wall particles\n",
                  k, mats[k].name, mats[k].rho0, mats[k].c0, mats[k].gamma, mats[k].p_background, nf, nw);
     }
@@ -145,6 +156,12 @@ int check_dim(const CaseSpec& spec, const CheckOptions& copt, std::FILE* out) {
   fmt::print(out, "memory      about {:.1f} MB ({} bytes per particle){}\n", double(total) / 1e6, per_particle,
              wcsph ? "" : ", and the pressure system of ISPH (a sparse row per fluid particle, 12 bytes per neighbour) "
                           "with its preconditioner");
+  if (parts)
+    fmt::print(out, "ranks       {} MPI ranks, Zoltan's recursive coordinate bisection: {} to {} particles each (largest "
+                    "{:.2f} x the mean), halo {:.3g} m wide holding {} copies ({:.1f} % of the particles)\n",
+               comm.size(), parts->owned_min, parts->owned_max,
+               double(parts->owned_max) * comm.size() / double(std::max<std::uint64_t>(parts->owned_total, 1)),
+               2 * sim.support() + spec.dp, parts->halo_total, 100.0 * double(parts->halo_total) / double(std::max<std::size_t>(n, 1)));
   fmt::print(out, "output      {}\n", spec.output_dir);
   // Floating bodies: what their particles make of them.
   for (std::size_t k = 0; k < bodies.size(); ++k) {
@@ -166,7 +183,8 @@ int check_dim(const CaseSpec& spec, const CheckOptions& copt, std::FILE* out) {
     const FilledLattice<D> own = fill_lattice<D>({g}, spec.dp);
     const BlockLattice<D>& L = own.lattice[0];
     std::size_t count = 0;
-    for (std::size_t i = 0; i < ps.size(); ++i) count += ps.group[i] == b;
+    for (std::size_t i = 0; i < ps.size(); ++i) count += ps.group[i] == b && sim.owned(i);
+    count = over_ranks(count);
     const bool shell = spec.walls == WallKind::Repulsive && g.kind == BlockKind::Wall;  // one layer at dp / beta
     std::string spacing;
     for (int d = 0; d < D; ++d) spacing += fmt::format("{}{:.6g}", d ? " x " : "", L.spacing[d]);
@@ -221,7 +239,12 @@ int check_dim(const CaseSpec& spec, const CheckOptions& copt, std::FILE* out) {
 }  // namespace
 
 int check_case(const CaseSpec& spec, const CheckOptions& opt, std::FILE* out) {
-  return spec.dim == 2 ? check_dim<2>(spec, opt, out) : check_dim<3>(spec, opt, out);
+  // Under mpirun every rank checks its part; the root alone prints.
+  std::FILE* sink = parallel::Comm::world().root() ? nullptr : std::fopen("/dev/null", "w");
+  if (sink) out = sink;
+  const int code = spec.dim == 2 ? check_dim<2>(spec, opt, out) : check_dim<3>(spec, opt, out);
+  if (sink) std::fclose(sink);
+  return code;
 }
 
 }  // namespace seiche::app

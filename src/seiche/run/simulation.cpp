@@ -617,7 +617,11 @@ void Simulation<D>::check_time_step() const {
 
 template <int D>
 double Simulation<D>::initial_time_step() {
-  double dt = std::visit(overloaded{[&](const Wcsph<D>& s) { return s.time_step(s.evaluate(cells_, ps_, rs_.time), spec_.cfl); },
+  double dt = std::visit(overloaded{[&](const Wcsph<D>& s) {
+                                      TimeStepLimits lim = s.evaluate(cells_, ps_, rs_.time);
+                                      if (domain_) lim = domain_->reduce(lim, ps_);
+                                      return s.time_step(lim, spec_.cfl);
+                                    },
                                     [&](const Isph<D>& s) {
                                       return s.time_step(ps_, rs_.integrator.limits, spec_.cfl);
                                     }},

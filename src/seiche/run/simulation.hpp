@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 
@@ -75,8 +76,15 @@ class Simulation {
   const StageTimes& stage_times() const { return times_; }
   const std::string& output_dir() const { return dir_; }
 
-  // The time step the scheme would take now (for `seiche check`).
+  // The time step the scheme would take now (for `seiche check`; over every rank of a distributed run).
   double initial_time_step();
+  // Of a distributed run: whether particle i of this rank's set is its own (not a halo copy), and
+  // the decomposition over the ranks (collective; none for one process).
+  bool owned(std::size_t i) const { return !domain_ || domain_->owned(i); }
+  std::optional<parallel::DecompositionStats> decomposition() const {
+    if (!domain_) return std::nullopt;
+    return domain_->stats();
+  }
 
   // Call after changing the particles' initial state by hand (an analytic velocity field, say)
   // and before run(): re-evaluates pressures, wall states and rates at the present time.
