@@ -47,7 +47,8 @@ seiche_test(unit_tests unit
   unit/wall_repulsive_test.cpp
   unit/wall_guard_test.cpp
   unit/materials_test.cpp
-  unit/turbulence_test.cpp)
+  unit/turbulence_test.cpp
+  unit/exact_sum_test.cpp)
 target_link_libraries(unit_tests PRIVATE seiche_validation)
 
 seiche_test(physics_tests physics

@@ -79,6 +79,9 @@ void Comm::max(double* v, int n) const {
 void Comm::sum(double* v, int n) const {
   if (started_) MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
 }
+void Comm::sum(std::int64_t* v, int n) const {
+  if (started_) MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
+}
 
 void Comm::broadcast(std::vector<char>& bytes) const {
   if (!started_) return;
@@ -171,6 +174,7 @@ std::uint64_t Comm::max(std::uint64_t v) const { return v; }
 bool Comm::any(bool v) const { return v; }
 void Comm::max(double*, int) const {}
 void Comm::sum(double*, int) const {}
+void Comm::sum(std::int64_t*, int) const {}
 void Comm::broadcast(std::vector<char>&) const {}
 void Comm::exchange(const std::vector<std::vector<char>>& send, std::vector<std::vector<char>>& recv) const {
   recv.assign(1, send[0]);

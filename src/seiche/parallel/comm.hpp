@@ -39,6 +39,7 @@ class Comm {
   bool any(bool v) const;
   void max(double* v, int n) const;  // elementwise, in place
   void sum(double* v, int n) const;  // elementwise, in place
+  void sum(std::int64_t* v, int n) const;  // elementwise, in place (exact)
   void broadcast(std::vector<char>& bytes) const;  // the root's bytes on every rank
 
   // Personalised exchange: send[r] goes to rank r, recv[r] is what rank r sent here (sizes

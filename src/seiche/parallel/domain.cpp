@@ -296,10 +296,10 @@ TimeStepLimits Domain<D>::reduce(const TimeStepLimits& lim, const ParticleSet<D>
 }
 
 template <int D>
-ParticleSet<D> Domain<D>::gather(ParticleSet<D>& ps) const {
+ParticleSet<D> Domain<D>::gather(ParticleSet<D>& ps, const std::vector<std::uint8_t>* pick) const {
   std::vector<std::uint32_t> mine;
   for (std::size_t i = 0; i < ps.size(); ++i)
-    if (!halo_[i]) mine.push_back(static_cast<std::uint32_t>(i));
+    if (!halo_[i] && (!pick || (*pick)[i])) mine.push_back(static_cast<std::uint32_t>(i));
   std::vector<char> bytes, all;
   pack(ps, enabled_, mine, bytes);
   comm_.gather(bytes, all);
@@ -320,11 +320,6 @@ ParticleSet<D> Domain<D>::gather(ParticleSet<D>& ps) const {
                                             all.begin() + static_cast<std::ptrdiff_t>(at + len)));
     at += len;
   }
-  std::vector<std::uint32_t> order(out.size());
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return out.id[a] < out.id[b]; });
-  typename ParticleSet<D>::PermuteScratch scratch;
-  out.permute(order, scratch);
   return out;
 }
 

@@ -69,8 +69,9 @@ class Domain {
   // limits as the pass found them (each pair it saw is a pair of the whole set); the maximum over
   // the ranks.
   TimeStepLimits reduce(const TimeStepLimits& lim, const ParticleSet<D>& ps) const;
-  // Every rank's owned particles on the root, ordered by identity (an empty set elsewhere).
-  ParticleSet<D> gather(ParticleSet<D>& ps) const;
+  // Every rank's owned particles (those `pick` marks, when given) on the root, in rank order (an
+  // empty set elsewhere): sort them by cell and identity before reading them.
+  ParticleSet<D> gather(ParticleSet<D>& ps, const std::vector<std::uint8_t>* pick = nullptr) const;
   // Totals over the ranks (collective).
   DecompositionStats stats() const;
 

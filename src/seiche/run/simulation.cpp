@@ -18,6 +18,7 @@
 #include "seiche/io/atomic_file.hpp"
 #include "seiche/io/csv_table.hpp"
 #include "seiche/io/lowpass.hpp"
+#include "seiche/core/exact_sum.hpp"
 #include "seiche/io/probes.hpp"
 #include "seiche/parallel/distributed_step.hpp"
 #include "seiche/io/vtu_writer.hpp"
@@ -728,12 +729,12 @@ void Simulation<D>::refuse_distributed() const {
 // the output written there, the root's own part put back.
 template <int D>
 template <class F>
-void Simulation<D>::on_whole_set(F&& f) {
+void Simulation<D>::on_whole_set(F&& f, const std::vector<std::uint8_t>* pick) {
   if (!domain_) {
     f();
     return;
   }
-  ParticleSet<D> whole = domain_->gather(ps_);
+  ParticleSet<D> whole = domain_->gather(ps_, pick);
   if (!writer_) return;
   std::swap(ps_, whole);
   std::swap(cells_, out_cells_);
@@ -748,6 +749,47 @@ void Simulation<D>::on_whole_set(F&& f) {
   cells_.bin(ps_.pos, out_perm_, &ps_.id);
   ps_.permute(out_perm_, scratch_);
   f();
+}
+
+// The probes alone read only the particles near them: within 1.1 supports of a sensor's point or
+// of a level gauge's line (the probes' sums then see exactly the particles they see in the whole
+// set, in the same order).
+template <int D>
+template <class F>
+void Simulation<D>::on_probe_set(F&& f) {
+  if (!domain_) {
+    f();
+    return;
+  }
+  const real reach = static_cast<real>(1.1 * support()), r2 = reach * reach;
+  const Vec<D> up = gauge_up();
+  std::vector<Vec<D>> points, lines;
+  for (const auto& sensor : sensor_points_)
+    for (const Vec<D, double>& x : sensor) points.push_back(x.template cast<real>());
+  for (const auto& p : spec_.level_probes) {
+    Vec<D> x;
+    for (int d = 0; d < D; ++d) x[d] = static_cast<real>(p.position[d]);
+    lines.push_back(x);
+  }
+  auto apart = [&](const Vec<D>& a, const Vec<D>& b) {  // the nearest image across periodic axes
+    Vec<D> d = a - b;
+    for (int k = 0; k < D; ++k)
+      if (cells_.periodic(k)) {
+        const real L = static_cast<real>(cells_.period(k));
+        d[k] -= L * std::round(d[k] / L);
+      }
+    return d;
+  };
+  std::vector<std::uint8_t> pick(ps_.size(), 0);
+  for (std::size_t i = 0; i < ps_.size(); ++i) {
+    for (const Vec<D>& x : points)
+      if (norm2(apart(ps_.pos[i], x)) < r2) pick[i] = 1;
+    for (const Vec<D>& x : lines) {
+      const Vec<D> d = apart(ps_.pos[i], x);
+      if (norm2(d - up * dot(d, up)) < r2) pick[i] = 1;
+    }
+  }
+  on_whole_set(std::forward<F>(f), &pick);
 }
 
 // Absorbing paddles (boundaries/absorbing_paddle.hpp): each one's correction velocity over the
@@ -812,12 +854,16 @@ void Simulation<D>::warn_overtopping() {
       std::size_t count = 0;
       double reach = plus ? -1e300 : 1e300;
       for (std::size_t i = 0; i < ps_.size(); ++i) {
-        if (!ps_.is_fluid(i)) continue;
+        if (!ps_.is_fluid(i) || !owned(i)) continue;
         const double x = ps_.pos[i][a];
         if (plus ? x > g.max[a] : x < g.min[a]) {
           ++count;
           reach = plus ? std::max(reach, x) : std::min(reach, x);
         }
+      }
+      if (domain_) {  // over the ranks: every rank decides alike
+        count = domain_->comm().sum(static_cast<std::uint64_t>(count));
+        reach = plus ? domain_->comm().max(reach) : domain_->comm().min(reach);
       }
       if (count == 0) continue;
       overtop_warned_[b] = 1;
@@ -833,18 +879,81 @@ void Simulation<D>::warn_overtopping() {
 }
 
 template <int D>
-void Simulation<D>::sample_probes() {
-  warn_overtopping();
+Vec<D> Simulation<D>::gauge_up() const {
   Vec<D> up = Vec<D>::zero();
-  {
-    double g = 0;
-    for (int d = 0; d < D; ++d) g += spec_.gravity[d] * spec_.gravity[d];
-    g = std::sqrt(g);
-    if (g > 0)
-      for (int d = 0; d < D; ++d) up[d] = static_cast<real>(-spec_.gravity[d] / g);
-    else
-      up[D - 1] = 1;
+  double g = 0;
+  for (int d = 0; d < D; ++d) g += spec_.gravity[d] * spec_.gravity[d];
+  g = std::sqrt(g);
+  if (g > 0)
+    for (int d = 0; d < D; ++d) up[d] = static_cast<real>(-spec_.gravity[d] / g);
+  else
+    up[D - 1] = 1;
+  return up;
+}
+
+template <int D>
+std::vector<double> Simulation<D>::global_series() {
+  warn_overtopping();
+  const std::size_t nmat = spec_.extra_materials.size() + 1;
+  // Kinetic and potential energy, mass, momentum, then each material's mass and volume.
+  std::vector<ExactSum> sum(3 + D + (nmat > 1 ? 2 * nmat : 0));
+  std::uint64_t nf = 0, nb = 0;
+  for (std::size_t i = 0; i < ps_.size(); ++i) {
+    if (!owned(i)) continue;
+    nb += ps_.kind[i] == static_cast<std::uint8_t>(Kind::Buffer);
+    if (!ps_.is_fluid(i)) continue;
+    const double m = ps_.mass[i];
+    sum[0].add(0.5 * m * double(norm2(ps_.vel[i])));
+    double gx = 0;
+    for (int d = 0; d < D; ++d) {
+      gx += spec_.gravity[d] * ps_.pos[i][d];
+      sum[3 + std::size_t(d)].add(m * ps_.vel[i][d]);
+    }
+    sum[1].add(-m * gx);
+    sum[2].add(m);
+    if (nmat > 1) {
+      sum[3 + D + 2 * std::size_t(ps_.material[i])].add(m);
+      sum[3 + D + 2 * std::size_t(ps_.material[i]) + 1].add(double(ps_.mass[i]) / ps_.rho[i]);
+    }
+    ++nf;
   }
+  if (domain_) {  // the ranks' accumulators add exactly
+    const parallel::Comm& comm = domain_->comm();
+    std::vector<std::int64_t> limbs;
+    std::vector<double> special;
+    for (ExactSum& a : sum) {
+      a.normalize();
+      limbs.insert(limbs.end(), a.limbs().begin(), a.limbs().end());
+      special.push_back(a.special());
+    }
+    comm.sum(limbs.data(), static_cast<int>(limbs.size()));
+    comm.sum(special.data(), static_cast<int>(special.size()));
+    for (std::size_t k = 0; k < sum.size(); ++k) {
+      std::copy_n(limbs.begin() + static_cast<std::ptrdiff_t>(k * ExactSum::kLimbs), ExactSum::kLimbs, sum[k].limbs().begin());
+      sum[k].special() = special[k];
+    }
+    nf = comm.sum(nf);
+    nb = comm.sum(nb);
+  }
+  const double mass = sum[2].value();
+  std::vector<double> gv = {sum[0].value(), sum[1].value(), mass};
+  for (int d = 0; d < D; ++d) gv.push_back(sum[3 + std::size_t(d)].value());
+  gv.push_back(double(nf));
+  gv.push_back(double(rs_.removed));
+  if (!open_.empty()) {
+    gv.push_back(rs_.inflow_mass);
+    gv.push_back(rs_.outflow_mass);
+    gv.push_back(mass - rs_.initial_mass - (rs_.inflow_mass - rs_.outflow_mass));
+    gv.push_back(double(nb));
+  }
+  if (nmat > 1)
+    for (std::size_t k = 0; k < 2 * nmat; ++k) gv.push_back(sum[3 + D + k].value());
+  return gv;
+}
+
+template <int D>
+void Simulation<D>::sample_probes(const std::vector<double>& gv) {
+  const Vec<D> up = gauge_up();
   double floor_h = 1e300;
   {
     // The lowest corner of the domain along `up`.
@@ -884,47 +993,6 @@ void Simulation<D>::sample_probes() {
       lv.push_back(probe_wetness(cells_, ps_, kern, x, up, static_cast<real>(spec_.dp), floor_h, p.material));
     }
   });
-  // Global series, summed in a fixed order (independent of the thread count).
-  double ke = 0, pe = 0, mass = 0, mom[D] = {};
-  std::size_t nf = 0;
-  for (std::size_t i = 0; i < ps_.size(); ++i) {
-    if (!ps_.is_fluid(i)) continue;
-    const double m = ps_.mass[i];
-    ke += 0.5 * m * double(norm2(ps_.vel[i]));
-    double gx = 0;
-    for (int d = 0; d < D; ++d) {
-      gx += spec_.gravity[d] * ps_.pos[i][d];
-      mom[d] += m * ps_.vel[i][d];
-    }
-    pe -= m * gx;
-    mass += m;
-    ++nf;
-  }
-  std::vector<double> gv = {ke, pe, mass};
-  for (int d = 0; d < D; ++d) gv.push_back(mom[d]);
-  gv.push_back(double(nf));
-  gv.push_back(double(rs_.removed));
-  if (!open_.empty()) {
-    std::size_t nb = 0;
-    for (std::size_t i = 0; i < ps_.size(); ++i) nb += ps_.kind[i] == static_cast<std::uint8_t>(Kind::Buffer);
-    gv.push_back(rs_.inflow_mass);
-    gv.push_back(rs_.outflow_mass);
-    gv.push_back(mass - rs_.initial_mass - (rs_.inflow_mass - rs_.outflow_mass));
-    gv.push_back(double(nb));
-  }
-  const std::size_t nmat = spec_.extra_materials.size() + 1;
-  if (nmat > 1) {
-    std::vector<double> mm(nmat, 0.0), vm(nmat, 0.0);
-    for (std::size_t i = 0; i < ps_.size(); ++i)
-      if (ps_.is_fluid(i)) {
-        mm[ps_.material[i]] += ps_.mass[i];
-        vm[ps_.material[i]] += double(ps_.mass[i]) / ps_.rho[i];
-      }
-    for (std::size_t k = 0; k < nmat; ++k) {
-      gv.push_back(mm[k]);
-      gv.push_back(vm[k]);
-    }
-  }
   pressure_csv_->row(rs_.time, pv);
   level_csv_->row(rs_.time, lv);
   global_csv_->row(rs_.time, gv);
@@ -1042,12 +1110,16 @@ void Simulation<D>::observe(Final final) {
   if (due[1]) rs_.next_probe = next_output_time(rs_.time, spec_.probe_interval, eps);
   if (due[2] && rs_.time >= rs_.next_checkpoint - eps)
     rs_.next_checkpoint = next_output_time(rs_.time, spec_.checkpoint_interval, eps);
-  if (due[0] || due[1] || due[2])
+  std::vector<double> global;
+  if (due[1]) global = global_series();
+  if (due[0] || due[2])
     on_whole_set([&] {
       if (due[0]) write_frame();
-      if (due[1]) sample_probes();
+      if (due[1]) sample_probes(global);
       if (due[2]) write_checkpoint_now();
     });
+  else if (due[1])
+    on_probe_set([&] { sample_probes(global); });
   times_.output += seconds_since(t0);
 }
 

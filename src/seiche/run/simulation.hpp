@@ -104,12 +104,18 @@ class Simulation {
   void refuse_distributed() const;
   double distributed_step();
   template <class F>
-  void on_whole_set(F&& f);
+  void on_whole_set(F&& f, const std::vector<std::uint8_t>* pick = nullptr);
+  template <class F>
+  void on_probe_set(F&& f);  // as on_whole_set, with only the particles the probes read
   void check_time_step() const;  // InputError when the initial step cannot run
   enum class Final { No, End, Stopped };  // an ordinary step, the run's end, a stop on request
   void observe(Final final);
   void write_frame();
-  void sample_probes();
+  // The global series' values (energies, mass, momentum, counts; over every rank, summed exactly
+  // so that the order of the particles does not enter), and the probes' row with them.
+  std::vector<double> global_series();
+  void sample_probes(const std::vector<double>& global);
+  Vec<D> gauge_up() const;  // the level gauges' direction (against gravity)
   void write_checkpoint_now();
   void write_derived_series();
   void warn_overtopping();
