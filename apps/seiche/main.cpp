@@ -58,6 +58,7 @@ int run_command(const std::string& case_file, const seiche::RunOptions& opt) {
              s.sim_time, s.steps, seiche::format_duration(s.wall_seconds),
              s.wall_seconds > 0 ? double(s.particle_steps) / s.wall_seconds / 1e6 : 0.0, s.particles,
              s.fluid_particles, s.removed);
+  if (!s.decomposition.empty()) fmt::print("{}\n", s.decomposition);
   fmt::print("Results in {}/: {}.pvd (open in ParaView), probes/*.csv, checkpoint.bin\n", s.output_dir, spec.name);
   return 0;
 }

@@ -6,7 +6,9 @@ WCSPH, Riemann SPH with shifting, a 3-D case and a periodic channel; a run stopp
 every rank, leaves the last checkpoint whole, and a restart on one process from it ends like the
 uninterrupted run; what cannot run distributed yet is refused with the key and the reason.
 Arguments: seiche, source directory, mpirun."""
-import filecmp, os, signal, subprocess, sys, tempfile, time
+import os, re, signal, subprocess, sys, tempfile, time
+
+import output_tree
 
 seiche, src, mpirun = sys.argv[1], sys.argv[2], sys.argv[3]
 env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
@@ -73,23 +75,13 @@ name = "surface"
 position = [0.05, 0.0]
 """
 
-def tree(d):
-    out = []
-    for root, _, files in os.walk(d):
-        for f in files:
-            # The checkpoint's fields that every step recomputes before reading them (the
-            # rates of the last step, say) are left in whatever order a sort left them: the
-            # checkpoint is compared by what a restart from it does (below), not byte for byte.
-            if f not in (".seiche.lock", "checkpoint.bin", "case.toml"):
-                out.append(os.path.relpath(os.path.join(root, f), d))
-    return sorted(out)
+# The checkpoint's fields that every step recomputes before reading them (the rates of the last
+# step, say) are left in whatever order a sort left them: the checkpoint is compared by what a
+# restart from it does (below), not byte for byte.
+SKIP = (".seiche.lock", "checkpoint.bin")
 
 def same_bytes(a, b, what):
-    ta, tb = tree(a), tree(b)
-    assert ta == tb, f"{what}: files differ:\n{sorted(set(ta) ^ set(tb))}"
-    _, mismatch, errors = filecmp.cmpfiles(a, b, ta, shallow=False)
-    assert not mismatch and not errors, f"{what}: these files differ byte for byte: {mismatch + errors}"
-    return len(ta)
+    return output_tree.same_bytes(a, b, what, SKIP)
 
 def run(args, ranks=None, timeout=600):
     cmd = ([mpirun, "--oversubscribe", "-n", str(ranks)] if ranks else []) + [seiche, "run", "-q"] + args
@@ -114,6 +106,10 @@ with tempfile.TemporaryDirectory() as top:
             assert r.returncode == 0, (name, ranks, r.stdout, r.stderr)
             if ranks > 1:
                 assert f"on {ranks} MPI ranks" in r.stdout, r.stdout
+                cuts = re.search(r"Ranks: \d+, the domain cut (\d+) time", r.stdout)
+                assert cuts, r.stdout
+                if name == "wcsph" and ranks == 3:  # the collapse moves the load: the domain is cut again
+                    assert int(cuts.group(1)) >= 2, r.stdout
             n = same_bytes(one, d, f"{name} on {ranks} rank(s)")
         print(f"ok: {name}: 1, 2 and 3 ranks write the bytes of one process ({n} files)")
 

@@ -4,26 +4,13 @@ SIGKILL and continued with --restart ends with the same bytes as a run never sto
 checkpoint, every frame, the PVD, every probe series); a damaged checkpoint, a checkpoint of
 another case and an edited probe series are refused; two runs cannot share an output directory;
 Ctrl-C during set-up stops the run before its first step."""
-import filecmp, os, signal, subprocess, sys, tempfile, time
+import os, signal, subprocess, sys, tempfile, time
+
+from output_tree import same_bytes, tree
 
 seiche, src = sys.argv[1], sys.argv[2]
 case = os.path.join(src, "cases/surge_front_2d.toml")
 CASE = open(case).read().replace("end_time = 0.25", "end_time = 0.15")
-
-def tree(d):
-    out = []
-    for root, _, files in os.walk(d):
-        for f in files:
-            if f != ".seiche.lock":
-                out.append(os.path.relpath(os.path.join(root, f), d))
-    return sorted(out)
-
-def same_bytes(a, b, what):
-    ta, tb = tree(a), tree(b)
-    assert ta == tb, f"{what}: files differ:\n{sorted(set(ta) ^ set(tb))}"
-    _, mismatch, errors = filecmp.cmpfiles(a, b, ta, shallow=False)
-    assert not mismatch and not errors, f"{what}: these files differ byte for byte: {mismatch + errors}"
-    return len(ta)
 
 def wait_for(path, p, seconds=120):
     deadline = time.time() + seconds

@@ -34,20 +34,27 @@ std::uint64_t count_of(const std::vector<char>& in) {
   return n;
 }
 
-// Appends the particles of a pack() to `ps`.
-template <int D>
-void append(ParticleSet<D>& ps, const std::vector<char>& mask, const std::vector<char>& in) {
+// Reads a pack(): for each field `mask` marks, `place(v, n, src)` takes the field's n values at src.
+template <int D, class F>
+void unpack(ParticleSet<D>& ps, const std::vector<char>& mask, const std::vector<char>& in, F&& place) {
   if (in.empty()) return;
   const std::uint64_t n = count_of<D>(in);
   const char* src = in.data() + sizeof n;
   std::size_t k = 0;
   ps.for_each_field([&](std::string_view, auto& v) {
     if (!mask[k++]) return;
-    using T = typename std::decay_t<decltype(v)>::value_type;
+    place(v, n, src);
+    src += n * sizeof(v[0]);
+  });
+}
+
+// Appends the particles of a pack() to `ps`.
+template <int D>
+void append(ParticleSet<D>& ps, const std::vector<char>& mask, const std::vector<char>& in) {
+  unpack(ps, mask, in, [](auto& v, std::size_t n, const char* src) {
     const std::size_t old = v.size();
     v.resize(old + n);
-    std::memcpy(static_cast<void*>(v.data() + old), src, n * sizeof(T));
-    src += n * sizeof(T);
+    std::memcpy(static_cast<void*>(v.data() + old), src, n * sizeof(v[0]));
   });
 }
 
@@ -55,15 +62,9 @@ void append(ParticleSet<D>& ps, const std::vector<char>& mask, const std::vector
 template <int D>
 void overwrite(ParticleSet<D>& ps, const std::vector<char>& mask, const std::vector<char>& in,
                const std::vector<std::uint32_t>& slots) {
-  if (in.empty()) return;
-  const std::uint64_t n = count_of<D>(in);
-  const char* src = in.data() + sizeof n;
-  std::size_t k = 0;
-  ps.for_each_field([&](std::string_view, auto& v) {
-    if (!mask[k++]) return;
-    using T = typename std::decay_t<decltype(v)>::value_type;
-    for (std::size_t j = 0; j < n; ++j) std::memcpy(static_cast<void*>(&v[slots[j]]), src + j * sizeof(T), sizeof(T));
-    src += n * sizeof(T);
+  unpack(ps, mask, in, [&](auto& v, std::size_t n, const char* src) {
+    const std::size_t size = sizeof(v[0]);
+    for (std::size_t j = 0; j < n; ++j) std::memcpy(static_cast<void*>(&v[slots[j]]), src + j * size, size);
   });
 }
 
@@ -84,12 +85,13 @@ Domain<D>::Domain(const Comm& comm, double halo_width, const Vec<D, double>& lo,
   for (int d = 0; d < D; ++d) periodic_[d] = periodic[d];
 }
 
+// Cuts the domain by the owned particles i = first, first + stride, ... of this rank.
 template <int D>
-void Domain<D>::balance(const ParticleSet<D>& ps) {
+void Domain<D>::balance(const ParticleSet<D>& ps, std::size_t first, std::size_t stride) {
   std::vector<double> xyz;
   std::vector<unsigned> ids;
   std::vector<float> w;
-  for (std::size_t i = 0; i < ps.size(); ++i) {
+  for (std::size_t i = first; i < ps.size(); i += stride) {
     if (!halo_.empty() && halo_[i]) continue;
     double x[D];
     to_double<D>(ps.pos[i], x);
@@ -98,7 +100,6 @@ void Domain<D>::balance(const ParticleSet<D>& ps) {
     w.push_back(weight_of(ps.kind[i]));
   }
   part_.balance(xyz, ids, w);
-  last_balance_ = rebuilds_;
 }
 
 template <int D>
@@ -111,20 +112,8 @@ void Domain<D>::distribute(ParticleSet<D>& ps) {
   });
   // Each rank offers a share of the (identical) whole set to the cut, then keeps its part.
   const std::size_t n = ps.size();
-  const auto r = static_cast<std::size_t>(comm_.rank()), size = static_cast<std::size_t>(comm_.size());
-  {
-    std::vector<double> xyz;
-    std::vector<unsigned> ids;
-    std::vector<float> w;
-    for (std::size_t i = r; i < n; i += size) {
-      double x[D];
-      to_double<D>(ps.pos[i], x);
-      xyz.insert(xyz.end(), x, x + D);
-      ids.push_back(ps.id[i]);
-      w.push_back(weight_of(ps.kind[i]));
-    }
-    part_.balance(xyz, ids, w);
-  }
+  halo_.clear();
+  balance(ps, static_cast<std::size_t>(comm_.rank()), static_cast<std::size_t>(comm_.size()));
   std::vector<std::uint8_t> keep(n);
   for (std::size_t i = 0; i < n; ++i) {
     double x[D];
@@ -247,7 +236,7 @@ void Domain<D>::rebuild(ParticleSet<D>& ps, CellList<D>& cells, std::vector<std:
     const double wmax = comm_.max(w), wsum = comm_.sum(w);
     imbalance_ = wsum > 0 ? wmax * comm_.size() / wsum : 1.0;
     if (imbalance_ > 1.1) {
-      balance(ps);
+      balance(ps, 0, 1);
       migrate(ps);
     }
   }

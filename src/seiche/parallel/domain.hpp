@@ -77,7 +77,7 @@ class Domain {
 
  private:
   void migrate(ParticleSet<D>& ps);
-  void balance(const ParticleSet<D>& ps);
+  void balance(const ParticleSet<D>& ps, std::size_t first, std::size_t stride);
   void build_halo(ParticleSet<D>& ps);
 
   const Comm& comm_;
@@ -93,7 +93,7 @@ class Domain {
   std::size_t owned_ = 0;
   std::uint64_t global_ = 0;
   bool fresh_ = false;
-  std::uint64_t rebuilds_ = 0, last_balance_ = 0;
+  std::uint64_t rebuilds_ = 0;
   double imbalance_ = 1;
 };
 

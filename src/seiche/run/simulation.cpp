@@ -1161,6 +1161,13 @@ RunSummary Simulation<D>::run() {
   rs_.integrator.dt_max = spec_.dt_max;
   observe(stopped ? Final::Stopped : Final::End);
   progress.finish();
+  if (domain_) {
+    const parallel::DecompositionStats st = domain_->stats();
+    sum.decomposition = fmt::format("Ranks: {}, the domain cut {} time(s) (re-balanced when a rank carried 10 % above the "
+                                    "mean); at the end {} to {} particles per rank, {} halo copies ({:.1f} % of the particles)",
+                                    domain_->comm().size(), st.balances, st.owned_min, st.owned_max, st.halo_total,
+                                    100.0 * double(st.halo_total) / double(std::max<std::uint64_t>(st.owned_total, 1)));
+  }
   sum.wall_seconds = seconds_since(wall0);
   sum.sim_time = rs_.time;
   sum.particle_steps = particle_steps;

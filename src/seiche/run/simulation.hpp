@@ -45,6 +45,7 @@ struct RunSummary {
   std::size_t particles = 0, fluid_particles = 0;
   std::uint64_t removed = 0;
   std::string output_dir;
+  std::string decomposition;  // a distributed run's ranks and cuts (empty for one process)
 };
 
 template <int D>
