@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Runs over several MPI ranks (docs/user-guide.md, "Runs on several ranks"): the same case on 1, 2
 and 3 ranks writes the same bytes (every frame, the PVD, every probe series) as one process, for
-WCSPH, Riemann SPH with shifting, a 3-D case and a periodic channel; a run stopped by Ctrl-C on
+WCSPH, Riemann SPH with shifting, a 3-D case, walls that move and turn, and a periodic channel; a run stopped by Ctrl-C on
 3 ranks and continued on 2 ends with the bytes of a run never stopped; kill -9 of one rank ends
 every rank, leaves the last checkpoint whole, and a restart on one process from it ends like the
 uninterrupted run; what cannot run distributed yet is refused with the key and the reason.
@@ -34,6 +34,12 @@ CASES = {
     "3d": case_text("cases/dam_break_3d.toml", [("end_time = 1.0", "end_time = 0.12"), ("dp = 0.02", "dp = 0.04"),
                                                 ("min = [-0.08, -0.08, -0.08]", "min = [-0.16, -0.16, -0.16]"),
                                                 ("max = [1.68, 0.75, 0.8]", "max = [1.76, 0.83, 0.8]")]),
+    # Walls that move: a piston wave maker (translation) and a gate turning about its hinge as a
+    # CSV table says (rotation).
+    "piston": case_text("cases/wave_flume_2d.toml", [("end_time = 9.5", "end_time = 0.15")]),
+    "gate": case_text("cases/flap_gate_2d.toml", [
+        ("end_time = 1.5", "end_time = 0.1"), ("forces = true", "forces = false"),
+        ('file = "flap_gate_opening.csv"', f'file = "{os.path.join(src, "cases", "flap_gate_opening.csv")}"')]),
 }
 CASES["periodic"] = """[case]
 name = "channel"

@@ -719,7 +719,9 @@ void Simulation<D>::refuse_distributed() const {
   if (isph()) refuse("sph.scheme", "ISPH (sph.scheme = \"isph\"), whose pressure solve is global,");
   if (!open_.empty()) refuse("open_boundary", "a case with open boundaries");
   if (!bodies_.empty()) refuse("geometry", "a case with floating bodies");
-  if (wcsph() && wcsph()->any_moving_wall()) refuse("geometry", "a case with moving walls or paddles");
+  for (std::size_t g = 0; g < spec_.geometry.size(); ++g)  // its correction comes from a gauge's level
+    if (spec_.geometry[g].motion.absorbing)
+      refuse(fmt::format("geometry[{}].motion.absorption", g), "an absorbing wave maker");
   if (spec_.turbulence.model != TurbulenceModel::None) refuse("turbulence.model", "a turbulence model");
   if (spec_.probe_forces) refuse("probes.forces", "the loads on wall blocks (probes.forces)");
 }
