@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Runs over several MPI ranks (docs/user-guide.md, "Runs on several ranks"): the same case on 1, 2
 and 3 ranks writes the same bytes (every frame, the PVD, every probe series) as one process, for
-WCSPH, Riemann SPH with shifting, a 3-D case, walls that move and turn, and a periodic channel; a run stopped by Ctrl-C on
+WCSPH, Riemann SPH with shifting, a 3-D case, walls that move and turn, a periodic channel and
+turbulent channels (SPS, k-epsilon); a run stopped by Ctrl-C on
 3 ranks and continued on 2 ends with the bytes of a run never stopped; kill -9 of one rank ends
 every rank, leaves the last checkpoint whole, and a restart on one process from it ends like the
 uninterrupted run; what cannot run distributed yet is refused with the key and the reason.
@@ -23,6 +24,8 @@ def case_text(path, edits, extra=""):
 
 DAM = [("dp = 0.005", "dp = 0.02"), ("end_time = 1.4", "end_time = 0.6"), ("interval = 1e-4", "interval = 1e-3"),
        ("min = [-0.05, -0.05]", "min = [-0.1, -0.1]"), ("max = [1.67, 1.0]", "max = [1.72, 1.0]")]
+TURB = [("end_time = 45.0", "end_time = 0.25"), ("interval = 0.5", "interval = 0.01"), ("frame_interval = 5.0", "frame_interval = 0.05"),
+        ("max_length = 1.8e-3", "")]
 CASES = {
     # WCSPH as shipped (Fourtakas diffusion, Adami walls), past the impact on the far wall.
     "wcsph": case_text("cases/dam_break_2d.toml", DAM),
@@ -40,6 +43,12 @@ CASES = {
     "gate": case_text("cases/flap_gate_2d.toml", [
         ("end_time = 1.5", "end_time = 0.1"), ("forces = true", "forces = false"),
         ('file = "flap_gate_opening.csv"', f'file = "{os.path.join(src, "cases", "flap_gate_opening.csv")}"')]),
+    # Turbulence in a periodic channel cut across its plates: SPS LES with no-slip walls, and
+    # k-epsilon (k and epsilon transported) with Spalding's wall function.
+    "sps": case_text("validation/cases/turbulent_channel_2d.toml", TURB + [('model = "mixing_length"', 'model = "sps"')]),
+    "k_epsilon": case_text("validation/cases/turbulent_channel_2d.toml", TURB + [
+        ('model = "mixing_length"', 'model = "k_epsilon"\nwall_function = "spalding"\ninitial_k = 1e-4\ninitial_epsilon = 1e-5'),
+        ('slip = "no_slip"', 'slip = "free_slip"'), ('ghost_velocity = "extrapolated"', '')]),
 }
 CASES["periodic"] = """[case]
 name = "channel"

@@ -108,7 +108,8 @@ void Domain<D>::distribute(ParticleSet<D>& ps) {
   state_.clear();
   ps.for_each_field([&](std::string_view name, auto& v) {
     enabled_.push_back(!v.empty());
-    state_.push_back(!v.empty() && (name == "pos" || name == "vel" || name == "rho" || name == "p"));
+    state_.push_back(!v.empty() && (name == "pos" || name == "vel" || name == "rho" || name == "p" || name == "tke" ||
+                                    name == "epsilon"));
   });
   // Each rank offers a share of the (identical) whole set to the cut, then keeps its part.
   const std::size_t n = ps.size();
@@ -275,7 +276,13 @@ TimeStepLimits Domain<D>::reduce(const TimeStepLimits& lim, const ParticleSet<D>
   real amax2 = 0;  // as the scheme takes it, over the owned fluid
   for (std::size_t i = 0; i < ps.size(); ++i)
     if (!halo_[i] && ps.is_fluid(i)) amax2 = std::max(amax2, norm2(ps.acc[i]));
-  double v[3] = {double(std::sqrt(amax2)), double(lim.max_visc_speed), double(lim.max_eddy_viscosity)};
+  real numax = lim.max_eddy_viscosity;  // a turbulence model's, over the owned particles
+  if (!ps.eddy_viscosity.empty()) {
+    numax = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      if (!halo_[i]) numax = std::max(numax, ps.eddy_viscosity[i]);
+  }
+  double v[3] = {double(std::sqrt(amax2)), double(lim.max_visc_speed), double(numax)};
   comm_.max(v, 3);
   TimeStepLimits out;
   out.max_accel = static_cast<real>(v[0]);

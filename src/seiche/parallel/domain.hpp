@@ -48,7 +48,7 @@ class Domain {
   // when the load is uneven, the halo from the neighbouring ranks, then all sorted by cell.
   void rebuild(ParticleSet<D>& ps, CellList<D>& cells, std::vector<std::uint32_t>& perm,
                typename ParticleSet<D>::PermuteScratch& scratch, const std::vector<std::string_view>& skip);
-  // The halo's position, velocity, density and pressure from their owners.
+  // The halo's position, velocity, density and pressure (and k-epsilon's k and epsilon) from their owners.
   void refresh(ParticleSet<D>& ps);
   // Refreshes the halo unless nothing has changed since it was built or refreshed.
   void sync(ParticleSet<D>& ps) {

@@ -281,9 +281,12 @@ Simulation<D>::Simulation(const CaseSpec& spec, const RunOptions& opt)
   }
   if (parallel::Comm::world().distributed()) {
     // Every rank built (or read) the whole set; each keeps its part and a halo two supports wide
-    // (plus a particle spacing for the motion of a step).
+    // (plus a particle spacing for the motion of a step), three with a turbulence model (the
+    // walls' stress is the average of the fluid's, whose stress reads its velocity gradient).
     refuse_distributed();
-    domain_ = std::make_unique<parallel::Domain<D>>(parallel::Comm::world(), 2 * support() + spec_.dp, lo_, hi_, periodic);
+    const double supports = spec_.turbulence.model == TurbulenceModel::None ? 2 : 3;
+    domain_ = std::make_unique<parallel::Domain<D>>(parallel::Comm::world(), supports * support() + spec_.dp, lo_, hi_,
+                                                    periodic);
     out_cells_ = cells_;
     domain_->distribute(ps_);
     domain_->rebuild(ps_, cells_, perm_, scratch_, derived_fields_);
@@ -691,6 +694,11 @@ double Simulation<D>::distributed_step() {
   const double dt = parallel::integrate_distributed_step(spec_.integrator, rs_.integrator, wcsph, *domain_, cells_, ps_, rs_.time);
   rs_.time += dt;
   times_.integration += seconds_since(t0) - (times_.pairs + times_.boundary + times_.integration - inside0);
+  if (spec_.turbulence.model == TurbulenceModel::KEpsilon) {
+    ScopedTimer timer(&times_.pairs);
+    domain_->refresh(ps_);
+    wcsph.end_step(cells_, ps_, dt);  // k-epsilon's k and eps
+  }
   if (shifting_.model != ShiftingModel::None) {
     ScopedTimer timer(&times_.pairs);
     domain_->refresh(ps_);
@@ -722,7 +730,8 @@ void Simulation<D>::refuse_distributed() const {
   for (std::size_t g = 0; g < spec_.geometry.size(); ++g)  // its correction comes from a gauge's level
     if (spec_.geometry[g].motion.absorbing)
       refuse(fmt::format("geometry[{}].motion.absorption", g), "an absorbing wave maker");
-  if (spec_.turbulence.model != TurbulenceModel::None) refuse("turbulence.model", "a turbulence model");
+  if (spec_.turbulence.model == TurbulenceModel::MixingLength)
+    refuse("turbulence.model", "the mixing-length model, whose wall distance looks at every wall particle,");
   if (spec_.probe_forces) refuse("probes.forces", "the loads on wall blocks (probes.forces)");
 }
 
