@@ -38,10 +38,10 @@ CASES = {
                                                 ("min = [-0.08, -0.08, -0.08]", "min = [-0.16, -0.16, -0.16]"),
                                                 ("max = [1.68, 0.75, 0.8]", "max = [1.76, 0.83, 0.8]")]),
     # Walls that move: a piston wave maker (translation) and a gate turning about its hinge as a
-    # CSV table says (rotation).
+    # CSV table says (rotation), with the water's force and moment on every wall block.
     "piston": case_text("cases/wave_flume_2d.toml", [("end_time = 9.5", "end_time = 0.15")]),
     "gate": case_text("cases/flap_gate_2d.toml", [
-        ("end_time = 1.5", "end_time = 0.1"), ("forces = true", "forces = false"),
+        ("end_time = 1.5", "end_time = 0.1"),
         ('file = "flap_gate_opening.csv"', f'file = "{os.path.join(src, "cases", "flap_gate_opening.csv")}"')]),
     # Turbulence in a periodic channel cut across its plates: SPS LES with no-slip walls, and
     # k-epsilon (k and epsilon transported) with Spalding's wall function.

@@ -59,6 +59,7 @@ class Domain {
   void touched() { fresh_ = false; }
 
   bool owned(std::size_t i) const { return halo_[i] == 0; }
+  const std::vector<std::uint8_t>& halo_flags() const { return halo_; }  // per local particle: 1 for a halo copy
   std::size_t owned_count() const { return owned_; }
   std::uint64_t global_count() const { return global_; }
   const Comm& comm() const { return comm_; }

@@ -21,6 +21,7 @@
 #include "seiche/core/exact_sum.hpp"
 #include "seiche/io/probes.hpp"
 #include "seiche/parallel/distributed_step.hpp"
+#include "seiche/parallel/exact_reduce.hpp"
 #include "seiche/io/vtu_writer.hpp"
 #include "seiche/run/progress.hpp"
 #include "seiche/run/threads.hpp"
@@ -288,6 +289,8 @@ Simulation<D>::Simulation(const CaseSpec& spec, const RunOptions& opt)
     domain_ = std::make_unique<parallel::Domain<D>>(parallel::Comm::world(), supports * support() + spec_.dp, lo_, hi_,
                                                     periodic);
     out_cells_ = cells_;
+    if (Wcsph<D>* w = std::get_if<Wcsph<D>>(&scheme_))  // the loads on wall blocks: each rank's own particles, summed
+      w->set_distribution(&domain_->halo_flags(), [this](std::vector<ExactSum>& v) { parallel::reduce_exact(domain_->comm(), v); });
     domain_->distribute(ps_);
     domain_->rebuild(ps_, cells_, perm_, scratch_, derived_fields_);
   } else {
@@ -732,7 +735,6 @@ void Simulation<D>::refuse_distributed() const {
       refuse(fmt::format("geometry[{}].motion.absorption", g), "an absorbing wave maker");
   if (spec_.turbulence.model == TurbulenceModel::MixingLength)
     refuse("turbulence.model", "the mixing-length model, whose wall distance looks at every wall particle,");
-  if (spec_.probe_forces) refuse("probes.forces", "the loads on wall blocks (probes.forces)");
 }
 
 // An output of the whole particle set: on one rank, the set itself; on several, every rank's
@@ -929,22 +931,9 @@ std::vector<double> Simulation<D>::global_series() {
     ++nf;
   }
   if (domain_) {  // the ranks' accumulators add exactly
-    const parallel::Comm& comm = domain_->comm();
-    std::vector<std::int64_t> limbs;
-    std::vector<double> special;
-    for (ExactSum& a : sum) {
-      a.normalize();
-      limbs.insert(limbs.end(), a.limbs().begin(), a.limbs().end());
-      special.push_back(a.special());
-    }
-    comm.sum(limbs.data(), static_cast<int>(limbs.size()));
-    comm.sum(special.data(), static_cast<int>(special.size()));
-    for (std::size_t k = 0; k < sum.size(); ++k) {
-      std::copy_n(limbs.begin() + static_cast<std::ptrdiff_t>(k * ExactSum::kLimbs), ExactSum::kLimbs, sum[k].limbs().begin());
-      sum[k].special() = special[k];
-    }
-    nf = comm.sum(nf);
-    nb = comm.sum(nb);
+    parallel::reduce_exact(domain_->comm(), sum);
+    nf = domain_->comm().sum(nf);
+    nb = domain_->comm().sum(nb);
   }
   const double mass = sum[2].value();
   std::vector<double> gv = {sum[0].value(), sum[1].value(), mass};

@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "seiche/boundaries/wall_adami.hpp"
+#include "seiche/core/exact_sum.hpp"
 #include "seiche/core/execution.hpp"
 #include "seiche/boundaries/wall_guard.hpp"
 #include "seiche/boundaries/wall_motion.hpp"
@@ -789,7 +790,6 @@ template <int D>
 void Wcsph<D>::sum_block_loads(const ParticleSet<D>& ps, double t) const {
   const std::size_t groups = reported_.size();
   loads_.assign(groups, BlockLoad{});
-  std::vector<double> count(groups, 0.0);
   std::vector<char> fixed_point(groups, 0);
   for (std::size_t g = 0; g < groups; ++g) {
     if (!reported_[g]) continue;
@@ -803,28 +803,45 @@ void Wcsph<D>::sum_block_loads(const ParticleSet<D>& ps, double t) const {
       fixed_point[g] = 1;
     }
   }
+  // Exact sums (core/exact_sum.hpp): the same loads whatever the particles' order, and over the
+  // ranks of a distributed run (each its own particles, the sums added by the sum hook).
+  std::vector<ExactSum> point(groups * D), count(groups);
+  auto own = [&](std::size_t i) { return !owner_ || (*owner_)[i] == 0; };
   for (std::size_t i = 0; i < ps.size(); ++i) {  // centroids
     const std::uint16_t g = ps.group[i];
-    if (ps.kind[i] != kWall || g >= groups || !reported_[g] || fixed_point[g]) continue;
-    for (int d = 0; d < D; ++d) loads_[g].point[d] += double(ps.pos[i][d]);
-    count[g] += 1;
+    if (ps.kind[i] != kWall || g >= groups || !reported_[g] || fixed_point[g] || !own(i)) continue;
+    for (int d = 0; d < D; ++d) point[g * D + std::size_t(d)].add(double(ps.pos[i][d]));
+    count[g].add(1.0);
   }
-  for (std::size_t g = 0; g < groups; ++g)
-    if (count[g] > 0)
-      for (int d = 0; d < D; ++d) loads_[g].point[d] /= count[g];
+  if (sum_hook_) {
+    sum_hook_(point);
+    sum_hook_(count);
+  }
+  for (std::size_t g = 0; g < groups; ++g) {
+    const double c = count[g].value();
+    if (c > 0)
+      for (int d = 0; d < D; ++d) loads_[g].point[d] = point[g * D + std::size_t(d)].value() / c;
+  }
+  std::vector<ExactSum> sums(groups * 6);  // force, then moment, three components each
   for (std::size_t i = 0; i < ps.size(); ++i) {
     const std::uint16_t g = ps.group[i];
-    if (ps.kind[i] != kWall || g >= groups || !reported_[g]) continue;
+    if (ps.kind[i] != kWall || g >= groups || !reported_[g] || !own(i)) continue;
     double r[3] = {0, 0, 0}, f[3] = {0, 0, 0};
     for (int d = 0; d < D; ++d) {
       r[d] = double(ps.pos[i][d]) - loads_[g].point[d];
       f[d] = double(body_force_[i][d]);
-      loads_[g].force[d] += f[d];
+      sums[6 * g + std::size_t(d)].add(f[d]);
     }
-    loads_[g].moment[0] += r[1] * f[2] - r[2] * f[1];
-    loads_[g].moment[1] += r[2] * f[0] - r[0] * f[2];
-    loads_[g].moment[2] += r[0] * f[1] - r[1] * f[0];
+    sums[6 * g + 3].add(r[1] * f[2] - r[2] * f[1]);
+    sums[6 * g + 4].add(r[2] * f[0] - r[0] * f[2]);
+    sums[6 * g + 5].add(r[0] * f[1] - r[1] * f[0]);
   }
+  if (sum_hook_) sum_hook_(sums);
+  for (std::size_t g = 0; g < groups; ++g)
+    for (int k = 0; k < 3; ++k) {
+      loads_[g].force[k] = sums[6 * g + std::size_t(k)].value();
+      loads_[g].moment[k] = sums[6 * g + 3 + std::size_t(k)].value();
+    }
 }
 
 template <int D>

@@ -29,6 +29,8 @@
 
 namespace seiche {
 
+class ExactSum;
+
 enum class ViscosityKind { None, Artificial, Laminar };
 enum class WallKind { Adami, Dynamic, Repulsive };  // boundaries/wall_adami.hpp, Crespo et al. 2007, wall_repulsive.hpp
 enum class DensityKind { Continuity, Summation };
@@ -139,6 +141,12 @@ class Wcsph {
   // Called at each point of an evaluation where a distributed run brings its halo up to date
   // (schemes/halo.hpp); none on one process.
   void set_halo_hook(HaloHook<D> h) { halo_ = std::move(h); }
+  // A distributed run: which particles are halo copies (1) of other ranks' (the loads on wall
+  // blocks count a rank's own particles only) and how the ranks' exact sums are added.
+  void set_distribution(const std::vector<std::uint8_t>* halo_flags, std::function<void(std::vector<ExactSum>&)> sum) {
+    owner_ = halo_flags;
+    sum_hook_ = std::move(sum);
+  }
   // Open boundaries whose buffer particles' state is imposed at the start of each evaluation
   // (boundaries/open_boundary.hpp); none when null. Not owned.
   void set_open_boundaries(const OpenBoundaries<D>* ob) { open_ = ob; }
@@ -176,6 +184,8 @@ class Wcsph {
   const OpenBoundaries<D>* open_ = nullptr;
   FloatingBodies<D>* bodies_ = nullptr;
   mutable std::vector<Vec<D>> body_force_;  // per particle: the fluid's force on a body particle
+  const std::vector<std::uint8_t>* owner_ = nullptr;           // set_distribution: halo flags
+  std::function<void(std::vector<ExactSum>&)> sum_hook_;      // set_distribution: sums over the ranks
   std::vector<char> reported_;               // per block: its load is summed (probes.forces)
   mutable std::vector<char> take_;           // per block: its particles' forces are summed (bodies, reported)
   mutable std::vector<BlockLoad> loads_;     // per block, at the last evaluation
