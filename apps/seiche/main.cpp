@@ -223,6 +223,9 @@ int seiche_main(int argc, char** argv) {
       opt.max_memory_bytes = memory_bytes(max_memory_gb);
       return run_command(case_file, opt);
     }
+    if (seiche::parallel::Comm::world().distributed() && (*bench || *val || *doc))
+      throw seiche::InputError({"", *bench ? "bench" : *val ? "validate" : "doc", 0, 0},
+                               "runs as one process: only `run` and `check` take several MPI ranks; start it without mpirun");
     if (*bench) {
       for (const auto& s : bench_sizes) {
         double mult = 1;

@@ -170,3 +170,9 @@ with tempfile.TemporaryDirectory() as top:
     r = run([isph, "-o", os.path.join(top, "isph")], 2)
     assert r.returncode != 0 and "key 'sph.scheme'" in r.stderr and "runs on one MPI rank only" in r.stderr, r.stderr
     print("ok: ISPH on 2 ranks is refused:", r.stderr.strip().splitlines()[0][:160])
+
+    # Commands that run as one process say so under mpirun.
+    r = subprocess.run([mpirun, "--oversubscribe", "-n", "2", seiche, "validate", "--quick"], capture_output=True, text=True,
+                       timeout=120, env=env)
+    assert r.returncode != 0 and "only `run` and `check` take several MPI ranks" in r.stderr, r.stderr
+    print("ok: validate under mpirun is refused")
