@@ -111,6 +111,7 @@ int main(int argc, char** argv) {
   comm.init(&argc, &argv);
   const int code = seiche_main(argc, argv);
   if (comm.distributed() && code != 0 && !g_agreed_error) {
+    g_signal_note = 0;  // the SIGTERM mpirun sends the ranks as it ends them is no stop request
     std::fflush(stdout);
     std::fflush(stderr);
     comm.abort(code);
