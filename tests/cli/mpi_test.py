@@ -10,17 +10,20 @@ Arguments: seiche, source directory, mpirun."""
 import os, re, signal, subprocess, sys, tempfile, time
 
 import output_tree
+from tiny_case import VALID
 
 seiche, src, mpirun = sys.argv[1], sys.argv[2], sys.argv[3]
 env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
            OMPI_MCA_rmaps_base_oversubscribe="1")
 
-def case_text(path, edits, extra=""):
-    text = open(os.path.join(src, path)).read()
+def edit(text, edits, extra=""):
     for a, b in edits:
-        assert a in text, (path, a)
+        assert a in text, a
         text = text.replace(a, b)
     return text + extra
+
+def case_text(path, edits, extra=""):
+    return edit(open(os.path.join(src, path)).read(), edits, extra)
 
 DAM = [("dp = 0.005", "dp = 0.02"), ("end_time = 1.4", "end_time = 0.6"), ("interval = 1e-4", "interval = 1e-3"),
        ("min = [-0.05, -0.05]", "min = [-0.1, -0.1]"), ("max = [1.67, 1.0]", "max = [1.72, 1.0]")]
@@ -50,45 +53,30 @@ CASES = {
         ('model = "mixing_length"', 'model = "k_epsilon"\nwall_function = "spalding"\ninitial_k = 1e-4\ninitial_epsilon = 1e-5'),
         ('slip = "no_slip"', 'slip = "free_slip"'), ('ghost_velocity = "extrapolated"', '')]),
 }
-CASES["periodic"] = """[case]
-name = "channel"
-dimension = 2
-end_time = 0.3
-[fluid]
-max_speed = 0.5
-viscosity = "laminar"
-kinematic_viscosity = 1e-3
-[sph]
-dp = 0.02
+# The tiny case of the command-line tests as a channel, periodic along x and driven by a tilt of
+# gravity, with a pressure probe on its bed and a level gauge beside the periodic boundary.
+CASES["periodic"] = edit(VALID, [("end_time = 0.01", "end_time = 0.3"), ("dp = 0.05", "dp = 0.02"), ("max = [0.5, 0.5]", "max = [0.5, 0.3]"),
+                                 ("max_speed = 2.0", 'max_speed = 0.5\nviscosity = "laminar"\nkinematic_viscosity = 1e-3')], """
 [physics]
 gravity = [1.0, -9.81]
 [walls]
 model = "adami"
 [domain]
 min = [0.0, -0.1]
-max = [0.6, 0.5]
+max = [0.5, 0.5]
 periodic = ["x"]
-[[geometry]]
-shape = "box"
-kind = "wall"
-min = [0.0, -0.08]
-max = [0.6, 0.0]
-[[geometry]]
-shape = "box"
-kind = "fluid"
-min = [0.0, 0.0]
-max = [0.6, 0.3]
 [output]
 frame_interval = 0.05
 [probes]
 interval = 0.005
-[[probes.pressure]]
-name = "bed"
-position = [0.3, 0.01]
-[[probes.level]]
-name = "surface"
-position = [0.05, 0.0]
-"""
+pressure = [{ name = "bed", position = [0.25, 0.01] }]
+level = [{ name = "surface", position = [0.05, 0.0] }]
+[[geometry]]
+shape = "box"
+kind = "wall"
+min = [0.0, -0.08]
+max = [0.5, 0.0]
+""")
 
 # The checkpoint's fields that every step recomputes before reading them (the rates of the last
 # step, say) are left in whatever order a sort left them: the checkpoint is compared by what a

@@ -207,6 +207,11 @@ sound_speed = 20.0
 dp = 0.1
 )";
 
+// A geometry block of those cases: a box of `kind` from `lo` to `hi`, with `more` keys.
+std::string box(const char* kind, const char* lo, const char* hi, const char* more = "") {
+  return fmt::format("[[geometry]]\nshape = \"box\"\nkind = \"{}\"\n{}min = [{}]\nmax = [{}]\n", kind, more, lo, hi);
+}
+
 // The hydrostatic start of the case `text` against `expected(x, y, block)` at every point of the
 // filled lattices, to round-off (NaN: no fluid there, none computed).
 void expect_hydrostatic(const std::string& text, const std::function<double(double, double, int)>& expected) {
@@ -278,22 +283,8 @@ TEST(Materials, PiecewiseHydrostaticInitialPressure) {
 // Columns, not blocks: two stacked blocks of one material start as one column (the lower block
 // under the weight of the upper one); a wall shelf ends a column (the water above it rests on it).
 TEST(Materials, HydrostaticColumnsAcrossBlocksAndGaps) {
-  const std::string text = kHydroHead + R"([[geometry]]
-shape = "box"
-kind = "fluid"
-min = [0.0, 0.0]
-max = [1.0, 0.5]
-[[geometry]]
-shape = "box"
-kind = "fluid"
-min = [0.0, 0.5]
-max = [1.0, 1.0]
-[[geometry]]
-shape = "box"
-kind = "wall"
-min = [0.0, 0.6]
-max = [0.5, 0.7]
-)";
+  const std::string text = kHydroHead + box("fluid", "0.0, 0.0", "1.0, 0.5") + box("fluid", "0.0, 0.5", "1.0, 1.0") +
+                           box("wall", "0.0, 0.6", "0.5, 0.7");
   const double g = 9.81;
   expect_hydrostatic(text, [&](double x, double y, int block) {
     if (block == 2) return std::numeric_limits<double>::quiet_NaN();  // the shelf
@@ -308,22 +299,8 @@ max = [0.5, 0.7]
 // from the written surface, and oil of another width (another lattice) above the water adds its
 // weight where it lies over it.
 TEST(Materials, HydrostaticFromTheWrittenSurfaceAcrossLattices) {
-  const std::string text = kHydroHead + R"([[materials]]
-name = "oil"
-density = 800.0
-sound_speed = 30.0
-[[geometry]]
-shape = "box"
-kind = "fluid"
-min = [0.0, 0.0]
-max = [1.0, 0.537]
-[[geometry]]
-shape = "box"
-kind = "fluid"
-material = "oil"
-min = [0.0, 0.537]
-max = [0.73, 0.911]
-)";
+  const std::string text = kHydroHead + "[[materials]]\nname = \"oil\"\ndensity = 800.0\nsound_speed = 30.0\n" +
+                           box("fluid", "0.0, 0.0", "1.0, 0.537") + box("fluid", "0.0, 0.537", "0.73, 0.911", "material = \"oil\"\n");
   const double g = 9.81;
   expect_hydrostatic(text, [&](double x, double y, int block) {
     if (block == 1) return 800 * g * (0.911 - y);
@@ -333,14 +310,7 @@ max = [0.73, 0.911]
 
 // Gravity along no lattice axis: each block under its own highest particle, as before columns.
 TEST(Materials, HydrostaticWithTiltedGravity) {
-  const std::string text = kHydroHead + R"([physics]
-gravity = [3.0, -4.0]
-[[geometry]]
-shape = "box"
-kind = "fluid"
-min = [0.0, 0.0]
-max = [1.0, 0.5]
-)";
+  const std::string text = kHydroHead + "[physics]\ngravity = [3.0, -4.0]\n" + box("fluid", "0.0, 0.0", "1.0, 0.5");
   const CaseSpec c = read_case_text(text, "tilt.toml");
   const FilledLattice<2> lat = fill_lattice<2>(c.geometry, c.dp);
   const std::vector<double> p = initial_hydrostatic_pressure<2>(c, lat);
