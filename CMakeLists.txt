@@ -40,9 +40,9 @@ pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)  # checksums of che
 find_path(CSV_INCLUDE_DIR csv.h REQUIRED)
 find_library(CSV_LIBRARY csv REQUIRED)
 find_package(nanoflann REQUIRED)  # k-d tree: the distance to the nearest wall (mixing-length turbulence)
-# Runs over several machines: MPI (Debian's OpenMPI) and Zoltan's recursive coordinate bisection
-# (Debian's Trilinos) for the domain decomposition. Without them the build is one process only.
-option(SEICHE_MPI "Build the distributed (MPI) runs when MPI and Zoltan are found" ON)
+# Runs over several machines: MPI (Debian's OpenMPI), Zoltan's recursive coordinate bisection
+# (Debian's Trilinos) for the domain decomposition and hypre for ISPH's distributed pressure solve. Without them the build is one process only.
+option(SEICHE_MPI "Build the distributed (MPI) runs when MPI, Zoltan and hypre are found" ON)
 set(SEICHE_WITH_MPI OFF)
 if(SEICHE_MPI)
   find_package(MPI COMPONENTS CXX)
@@ -50,11 +50,14 @@ if(SEICHE_MPI)
   # files, which its package does not pull in, and RCB needs none of them.
   find_path(ZOLTAN_INCLUDE_DIR zoltan.h PATH_SUFFIXES trilinos)
   find_library(ZOLTAN_LIBRARY trilinos_zoltan)
-  if(MPI_CXX_FOUND AND ZOLTAN_INCLUDE_DIR AND ZOLTAN_LIBRARY)
+  # hypre (Debian's libhypre-dev, built on OpenMPI): ISPH's pressure system solved over the ranks.
+  find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre)
+  find_library(HYPRE_LIBRARY HYPRE)
+  if(MPI_CXX_FOUND AND ZOLTAN_INCLUDE_DIR AND ZOLTAN_LIBRARY AND HYPRE_INCLUDE_DIR AND HYPRE_LIBRARY)
     set(SEICHE_WITH_MPI ON)
     find_program(SEICHE_MPIEXEC NAMES mpirun mpiexec)
   else()
-    message(STATUS "MPI or Zoltan not found: distributed runs are not built")
+    message(STATUS "MPI, Zoltan or hypre not found: distributed runs are not built")
   endif()
 endif()
 

@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev                    # sparse linear algebra (ISPH pressure Poisson equation)
   libopenmpi-dev openmpi-bin       # runs over several ranks and machines (MPI), mpirun for them and their tests
   libtrilinos-zoltan-dev           # Zoltan's recursive coordinate bisection: which rank owns which part of the domain
+  libhypre-dev                     # hypre: ISPH's pressure system solved over the ranks (Krylov methods, parallel ILU)
   libcgal-dev                      # triangle meshes as geometry: STL/OBJ reading, AABB distances, inside tests
   libnanoflann-dev                 # k-d tree: the distance to the nearest wall (mixing-length turbulence)
   libmuparser-dev                  # expressions of x, y, z in case files (initial fields)

@@ -38,6 +38,7 @@ add_library(seiche_core
   seiche/parallel/partition.cpp
   seiche/parallel/domain.cpp
   seiche/parallel/distributed_step.cpp
+  seiche/parallel/isph_ranks.cpp
 )
 target_include_directories(seiche_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The instruction-set check runs before any other code and must not itself use what it checks:
@@ -52,8 +53,8 @@ target_link_libraries(seiche_core
 target_include_directories(seiche_core SYSTEM PRIVATE ${CSV_INCLUDE_DIR})
 if(SEICHE_WITH_MPI)
   target_compile_definitions(seiche_core PUBLIC SEICHE_WITH_MPI=1)
-  target_link_libraries(seiche_core PRIVATE MPI::MPI_CXX ${ZOLTAN_LIBRARY})
-  target_include_directories(seiche_core SYSTEM PRIVATE ${ZOLTAN_INCLUDE_DIR})
+  target_link_libraries(seiche_core PRIVATE MPI::MPI_CXX ${ZOLTAN_LIBRARY} ${HYPRE_LIBRARY})
+  target_include_directories(seiche_core SYSTEM PRIVATE ${ZOLTAN_INCLUDE_DIR} ${HYPRE_INCLUDE_DIR})
 endif()
 
 # Validation (`seiche validate`): error norms, observed order and GCI, analytical solutions, kernel

@@ -2,7 +2,8 @@
 """Runs over several MPI ranks (docs/user-guide.md, "Runs on several ranks"): the same case on 1, 2
 and 3 ranks writes the same bytes (every frame, the PVD, every probe series) as one process, for
 WCSPH, Riemann SPH with shifting, a 3-D case, walls that move and turn, a periodic channel and
-turbulent channels (SPS, k-epsilon); a run stopped by Ctrl-C on
+turbulent channels (SPS, k-epsilon); ISPH (hypre's solve over the ranks) on 2 and 3 ranks within
+stated bounds of one process, a dam break and a closed box; a run stopped by Ctrl-C on
 3 ranks and continued on 2 ends with the bytes of a run never stopped; kill -9 of one rank ends
 every rank, leaves the last checkpoint whole, and a restart on one process from it ends like the
 uninterrupted run; what cannot run distributed yet is refused with the key and the reason.
@@ -78,6 +79,59 @@ min = [0.0, -0.08]
 max = [0.5, 0.0]
 """)
 
+# ISPH as validation/formulations/isph.toml sets it (laminar viscosity, Lind shifting, its own time
+# step), tighter solves: the dam break to t = 0.1 s, and a closed box sloshing under tilted gravity
+# (no free surface: each step's pressure is fixed by pinning one particle, a group the cut splits).
+ISPH_DAM = case_text("cases/dam_break_2d.toml", DAM + [
+    ('density_diffusion = "fourtakas"\ndelta = 0.1', 'scheme = "isph"'), ('integrator = "symplectic"\ncfl = 0.2\n', ''),
+    ('viscosity = "artificial"\nalpha = 0.02', 'viscosity = "laminar"\nkinematic_viscosity = 1e-6'),
+    ("end_time = 0.6", "end_time = 0.1")], '\n[shifting]\nmodel = "lind"\n[isph]\ntolerance = 1e-8\n')
+ISPH_BOX = edit(VALID, [("end_time = 0.01", "end_time = 0.1"), ("dp = 0.05", 'dp = 0.025\nscheme = "isph"'),
+                        ("max_speed = 2.0", 'max_speed = 2.0\nviscosity = "laminar"\nkinematic_viscosity = 1e-3')], """
+[isph]
+tolerance = 1e-8
+[physics]
+gravity = [3.0, -9.81]
+[walls]
+model = "adami"
+[output]
+frame_interval = 0.02
+[[geometry]]
+shape = "box"
+kind = "wall"
+min = [0.0, 0.0]
+max = [0.5, 0.5]
+fill = "hollow"
+""")
+ISPH_CASES = {"isph_dam": ISPH_DAM, "isph_box": ISPH_BOX}
+
+def read_csv(path):
+    import csv
+    return list(csv.DictReader(open(path)))
+
+def close_frames(a, b, dp):
+    """Every frame of run b against run a's, particle by particle (by identity): positions within
+    1e-4 dp, velocities within 1e-4 of the flow's scale, pressures within 3e-4 of the largest.
+    Returns the worst of each, as a fraction of its bound."""
+    import meshio, numpy as np
+    fa, fb = sorted(os.listdir(os.path.join(a, "frames"))), sorted(os.listdir(os.path.join(b, "frames")))
+    assert fa == fb and fa, (fa, fb)
+    worst = [0.0, 0.0, 0.0]
+    for f in fa:
+        ma, mb = meshio.read(os.path.join(a, "frames", f)), meshio.read(os.path.join(b, "frames", f))
+        ia, ib = np.ravel(ma.point_data["id"]), np.ravel(mb.point_data["id"])
+        assert sorted(ia) == sorted(ib), f
+        oa, ob = np.argsort(ia), np.argsort(ib)
+        x = np.abs(ma.points[oa] - mb.points[ob]).max()
+        ua, ub = ma.point_data["velocity"][oa], mb.point_data["velocity"][ob]
+        u = np.abs(ua - ub).max() / max(np.abs(ua).max(), 0.1)
+        pa, pb = np.ravel(ma.point_data["pressure"])[oa], np.ravel(mb.point_data["pressure"])[ob]
+        p = np.abs(pa - pb).max() / np.abs(pa).max()
+        for k, (v, bound) in enumerate(((x, 1e-4 * dp), (u, 1e-4), (p, 3e-4))):
+            assert v <= bound, f"{b}/{f}: {['positions', 'velocities', 'pressures'][k]} differ by {v:.3g} (bound {bound:.3g})"
+            worst[k] = max(worst[k], v / bound)
+    return "positions {:.2f}, velocities {:.2f}, pressures {:.2f} of their bounds".format(*worst)
+
 # The checkpoint's fields that every step recomputes before reading them (the rates of the last
 # step, say) are left in whatever order a sort left them: the checkpoint is compared by what a
 # restart from it does (below), not byte for byte.
@@ -151,13 +205,36 @@ with tempfile.TemporaryDirectory() as top:
     n = same_bytes(one, d, "one rank killed, continued on one process")
     print(f"ok: kill -9 of one rank ended both; the restart on one process gives the uninterrupted run's bytes ({n} files)")
 
+    # ISPH: hypre solves the pressure system over the ranks, its sums in another order than one
+    # process's (Eigen): the runs agree within what the solve's tolerance leaves (isph.tolerance =
+    # 1e-8 here), not byte for byte. Measured on 2 and 3 ranks: positions within 1.2e-5 dp,
+    # velocities within 1.5e-6 of the largest, pressures within 7.5e-5 of the largest (the dam
+    # break's last, shortened step: its length follows the time's round-off); the bounds
+    # (close_frames) are 4 to 70 times those.
+    for name, text in ISPH_CASES.items():
+        path = os.path.join(top, name + ".toml")
+        open(path, "w").write(text)
+        one = os.path.join(top, name + "_one")
+        r = run([path, "-o", one])
+        assert r.returncode == 0, r.stderr
+        for ranks in (2, 3):
+            d = os.path.join(top, f"{name}_{ranks}")
+            r = run([path, "-o", d], ranks)
+            assert r.returncode == 0, (name, ranks, r.stdout, r.stderr)
+            worst = close_frames(one, d, 0.02 if name == "isph_dam" else 0.025)
+            solves = read_csv(os.path.join(d, "probes", "solver.csv"))
+            assert len(solves) == len(read_csv(os.path.join(one, "probes", "solver.csv"))), "another number of steps"
+            assert all(float(r["residual"]) <= float(r["tolerance"]) for r in solves)
+            if name == "isph_box":  # one group with no free surface, across the ranks: one particle pinned each step
+                assert all(r["pinned"] == "1" for r in solves), solves[:3]
+            print(f"ok: {name} on {ranks} ranks within the bounds of one process: {worst}")
+
     # What is not distributed yet: refused before the first step, naming the key.
-    isph = os.path.join(top, "isph.toml")
-    open(isph, "w").write(CASES["wcsph"].replace('density_diffusion = "fourtakas"\ndelta = 0.1', 'scheme = "isph"')
-                          .replace('integrator = "symplectic"\n', ''))
-    r = run([isph, "-o", os.path.join(top, "isph")], 2)
-    assert r.returncode != 0 and "key 'sph.scheme'" in r.stderr and "runs on one MPI rank only" in r.stderr, r.stderr
-    print("ok: ISPH on 2 ranks is refused:", r.stderr.strip().splitlines()[0][:160])
+    mixing = os.path.join(top, "mixing.toml")
+    open(mixing, "w").write(case_text("validation/cases/turbulent_channel_2d.toml", TURB))
+    r = run([mixing, "-o", os.path.join(top, "mixing")], 2)
+    assert r.returncode != 0 and "key 'turbulence.model'" in r.stderr and "runs on one MPI rank only" in r.stderr, r.stderr
+    print("ok: the mixing-length model on 2 ranks is refused:", r.stderr.strip().splitlines()[0][:160])
 
     # Commands that run as one process say so under mpirun.
     r = subprocess.run([mpirun, "--oversubscribe", "-n", "2", seiche, "validate", "--quick"], capture_output=True, text=True,

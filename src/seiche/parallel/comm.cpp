@@ -83,6 +83,13 @@ void Comm::sum(std::int64_t* v, int n) const {
   if (started_) MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
 }
 
+std::uint64_t Comm::exclusive_sum(std::uint64_t v) const {
+  if (!started_) return 0;
+  std::uint64_t below = 0;
+  MPI_Exscan(&v, &below, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
+  return rank_ == 0 ? 0 : below;  // MPI leaves the root's undefined
+}
+
 void Comm::broadcast(std::vector<char>& bytes) const {
   if (!started_) return;
   std::uint64_t n = bytes.size();
@@ -175,6 +182,7 @@ bool Comm::any(bool v) const { return v; }
 void Comm::max(double*, int) const {}
 void Comm::sum(double*, int) const {}
 void Comm::sum(std::int64_t*, int) const {}
+std::uint64_t Comm::exclusive_sum(std::uint64_t) const { return 0; }
 void Comm::broadcast(std::vector<char>&) const {}
 void Comm::exchange(const std::vector<std::vector<char>>& send, std::vector<std::vector<char>>& recv) const {
   recv.assign(1, send[0]);

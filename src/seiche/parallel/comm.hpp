@@ -40,6 +40,7 @@ class Comm {
   void max(double* v, int n) const;  // elementwise, in place
   void sum(double* v, int n) const;  // elementwise, in place
   void sum(std::int64_t* v, int n) const;  // elementwise, in place (exact)
+  std::uint64_t exclusive_sum(std::uint64_t v) const;  // the sum over the lower ranks (0 on the root)
   void broadcast(std::vector<char>& bytes) const;  // the root's bytes on every rank
 
   // Personalised exchange: send[r] goes to rank r, recv[r] is what rank r sent here (sizes

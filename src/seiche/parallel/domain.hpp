@@ -14,7 +14,10 @@
 //
 // With one rank no Domain exists and the engine runs as it always did.
 
+#include <algorithm>
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 #include <string_view>
 #include <vector>
 
@@ -58,6 +61,14 @@ class Domain {
   // Says the local state has changed (a pass wrote particle fields) since the halo was refreshed.
   void touched() { fresh_ = false; }
 
+  // A per-particle array (one value per local particle) made whole: each halo copy takes its
+  // owner's value (share), or each owner takes combine(own value, copy's value) of each of its
+  // copies on other ranks (send_back). Collective.
+  template <class T>
+  void share(std::vector<T>& v) const;
+  template <class T, class F>
+  void send_back(std::vector<T>& v, F&& combine) const;
+
   bool owned(std::size_t i) const { return halo_[i] == 0; }
   const std::vector<std::uint8_t>& halo_flags() const { return halo_; }  // per local particle: 1 for a halo copy
   std::size_t owned_count() const { return owned_; }
@@ -97,5 +108,44 @@ class Domain {
   std::uint64_t rebuilds_ = 0;
   double imbalance_ = 1;
 };
+
+// The values of `from[k]`'s particles go to rank k; `to[k]` lists where rank k's values land.
+// (share: from = send_, to = slots_; send_back: the reverse.)
+template <class T>
+void exchange_values(const Comm& comm, std::vector<T>& v, const std::vector<std::vector<std::uint32_t>>& from,
+                     const std::vector<std::vector<std::uint32_t>>& to, std::vector<std::vector<T>>& got) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  const std::size_t ranks = static_cast<std::size_t>(comm.size());
+  std::vector<std::vector<char>> out(ranks), in;
+  for (std::size_t k = 0; k < ranks; ++k) {
+    out[k].resize(from[k].size() * sizeof(T));
+    for (std::size_t j = 0; j < from[k].size(); ++j) std::memcpy(out[k].data() + j * sizeof(T), &v[from[k][j]], sizeof(T));
+  }
+  comm.exchange(out, in);
+  got.assign(ranks, {});
+  for (std::size_t k = 0; k < ranks; ++k) {
+    if (k == static_cast<std::size_t>(comm.rank())) continue;
+    got[k].resize(std::min(to[k].size(), in[k].size() / sizeof(T)));
+    std::memcpy(static_cast<void*>(got[k].data()), in[k].data(), got[k].size() * sizeof(T));
+  }
+}
+
+template <int D>
+template <class T>
+void Domain<D>::share(std::vector<T>& v) const {
+  std::vector<std::vector<T>> got;
+  exchange_values(comm_, v, send_, slots_, got);
+  for (std::size_t k = 0; k < got.size(); ++k)
+    for (std::size_t j = 0; j < got[k].size(); ++j) v[slots_[k][j]] = got[k][j];
+}
+
+template <int D>
+template <class T, class F>
+void Domain<D>::send_back(std::vector<T>& v, F&& combine) const {
+  std::vector<std::vector<T>> got;
+  exchange_values(comm_, v, slots_, send_, got);
+  for (std::size_t k = 0; k < got.size(); ++k)
+    for (std::size_t j = 0; j < got[k].size(); ++j) v[send_[k][j]] = combine(v[send_[k][j]], got[k][j]);
+}
 
 }  // namespace seiche::parallel

@@ -21,6 +21,7 @@
 #include "seiche/core/exact_sum.hpp"
 #include "seiche/io/probes.hpp"
 #include "seiche/parallel/distributed_step.hpp"
+#include "seiche/parallel/isph_ranks.hpp"
 #include "seiche/parallel/exact_reduce.hpp"
 #include "seiche/io/vtu_writer.hpp"
 #include "seiche/run/progress.hpp"
@@ -285,12 +286,19 @@ Simulation<D>::Simulation(const CaseSpec& spec, const RunOptions& opt)
     // (plus a particle spacing for the motion of a step), three with a turbulence model (the
     // walls' stress is the average of the fluid's, whose stress reads its velocity gradient).
     refuse_distributed();
-    const double supports = spec_.turbulence.model == TurbulenceModel::None ? 2 : 3;
+    // ISPH's Marrone criterion flags a particle from its neighbours' indicators: its pressure
+    // rows then read three passes deep too.
+    const bool marrone = isph() && spec_.free_surface_criterion == FreeSurfaceCriterion::Marrone;
+    const double supports = spec_.turbulence.model == TurbulenceModel::None && !marrone ? 2 : 3;
     domain_ = std::make_unique<parallel::Domain<D>>(parallel::Comm::world(), supports * support() + spec_.dp, lo_, hi_,
                                                     periodic);
     out_cells_ = cells_;
     if (Wcsph<D>* w = std::get_if<Wcsph<D>>(&scheme_))  // the loads on wall blocks: each rank's own particles, summed
       w->set_distribution(&domain_->halo_flags(), [this](std::vector<ExactSum>& v) { parallel::reduce_exact(domain_->comm(), v); });
+    if (Isph<D>* i = std::get_if<Isph<D>>(&scheme_)) {
+      isph_ranks_ = parallel::make_isph_ranks(*domain_);
+      i->set_ranks(isph_ranks_.get());
+    }
     domain_->distribute(ps_);
     domain_->rebuild(ps_, cells_, perm_, scratch_, derived_fields_);
   } else {
@@ -686,21 +694,30 @@ double Simulation<D>::step() {
 // ranks at the end.
 template <int D>
 double Simulation<D>::distributed_step() {
-  const Wcsph<D>& wcsph = std::get<Wcsph<D>>(scheme_);
-  if (spec_.filter_every > 0 && rs_.integrator.step > 0 &&
+  const Wcsph<D>* wcsph = std::get_if<Wcsph<D>>(&scheme_);
+  if (wcsph && spec_.filter_every > 0 && rs_.integrator.step > 0 &&
       rs_.integrator.step % static_cast<std::uint64_t>(spec_.filter_every) == 0) {
-    wcsph.density_filter(cells_, ps_);
+    wcsph->density_filter(cells_, ps_);
     domain_->touched();
   }
   const double inside0 = times_.pairs + times_.boundary + times_.integration;
   const auto t0 = Clock::now();
-  const double dt = parallel::integrate_distributed_step(spec_.integrator, rs_.integrator, wcsph, *domain_, cells_, ps_, rs_.time);
+  double dt = 0;
+  if (wcsph) {
+    dt = parallel::integrate_distributed_step(spec_.integrator, rs_.integrator, *wcsph, *domain_, cells_, ps_, rs_.time);
+  } else {
+    try {  // the scheme refreshes the halo between its passes (set_ranks)
+      dt = std::get<Isph<D>>(scheme_).step(rs_.integrator, cells_, ps_, rs_.time);
+    } catch (const AgreedRunError& e) {  // the pressure solve did not converge, on every rank alike
+      throw AgreedRunError(fmt::format("{}. {}; {} may help.", e.what(), checkpoint_note(), pressure_solve_hint(spec_)));
+    }
+  }
   rs_.time += dt;
   times_.integration += seconds_since(t0) - (times_.pairs + times_.boundary + times_.integration - inside0);
-  if (spec_.turbulence.model == TurbulenceModel::KEpsilon) {
+  if (wcsph && spec_.turbulence.model == TurbulenceModel::KEpsilon) {
     ScopedTimer timer(&times_.pairs);
     domain_->refresh(ps_);
-    wcsph.end_step(cells_, ps_, dt);  // k-epsilon's k and eps
+    wcsph->end_step(cells_, ps_, dt);  // k-epsilon's k and eps
   }
   if (shifting_.model != ShiftingModel::None) {
     ScopedTimer timer(&times_.pairs);
@@ -708,6 +725,7 @@ double Simulation<D>::distributed_step() {
     shift_particles(cells_, ps_, shifting_, dt);
   }
   apply_damping(spec_.damping, ps_, dt);
+  if (solver_csv_) log_solve(dt);
   check_state(dt);
   const auto t1 = Clock::now();
   domain_->drop_halos(ps_);
@@ -727,7 +745,6 @@ void Simulation<D>::refuse_distributed() const {
                                                       "without mpirun (or with -n 1)",
                                                       what, ranks, "its distributed form is not built yet"));
   };
-  if (isph()) refuse("sph.scheme", "ISPH (sph.scheme = \"isph\"), whose pressure solve is global,");
   if (!open_.empty()) refuse("open_boundary", "a case with open boundaries");
   if (!bodies_.empty()) refuse("geometry", "a case with floating bodies");
   for (std::size_t g = 0; g < spec_.geometry.size(); ++g)  // its correction comes from a gauge's level

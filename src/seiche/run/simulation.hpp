@@ -153,6 +153,7 @@ class Simulation {
   // A run over several MPI ranks: this rank's part and halo; the root writes every output, of the
   // whole set gathered from the ranks (sorted into out_cells_).
   std::unique_ptr<parallel::Domain<D>> domain_;
+  std::unique_ptr<IsphRanks<D>> isph_ranks_;  // ISPH's solve over the ranks (parallel/isph_ranks.hpp)
   bool writer_ = true;
   CellList<D> out_cells_;
   std::vector<std::uint32_t> out_perm_;

@@ -100,6 +100,11 @@ void Isph<D>::prepare(ParticleSet<D>& ps) const {
 }
 
 template <int D>
+bool Isph<D>::held(std::size_t i) const {
+  return !ranks_ || !ranks_->halo()[i];
+}
+
+template <int D>
 bool Isph<D>::any_moving_wall() const {
   return any_moving(motions_);
 }
@@ -139,7 +144,9 @@ double Isph<D>::time_step(const ParticleSet<D>& ps, const TimeStepLimits& lim, d
   real umax2 = 0;
   const std::size_t n = ps.size();
 #pragma omp parallel for schedule(static) reduction(max : umax2) if (n >= parallel_min_particles)
-  for (std::size_t i = 0; i < n; ++i) umax2 = std::max(umax2, norm2(ps.vel[i]));  // moving walls too
+  for (std::size_t i = 0; i < n; ++i)
+    if (held(i)) umax2 = std::max(umax2, norm2(ps.vel[i]));  // moving walls too
+  if (ranks_) umax2 = static_cast<real>(ranks_->max(double(umax2)));
   const double h = s_.h, umax = std::sqrt(double(umax2));
   double dt = std::numeric_limits<double>::infinity();
   if (umax > 0) dt = cfl * h / umax;                                     // advection
@@ -171,6 +178,16 @@ void Isph<D>::solve_pressure(const CellList<D>& cells, ParticleSet<D>& ps, doubl
     });
   }
   drop_references_to_dry_walls(w.rows, w.fluid, w.scale, w.solver.b);
+  if (ranks_) {  // over the ranks: every rank has the same attempts
+    const PressureSolveAttempts attempts = [&] {
+      ScopedTimer timer(slot(&StageTimes::integration));
+      return ranks_->solve(w, ps, s_.solver, retries_, last_);
+    }();
+    if (!attempts.ok())
+      throw AgreedRunError(solve_failure_text(attempts, s_.solver, step, t, last_.unknowns, last_.surface));
+    if (last_.retries > 0) ++retried_;
+    return;
+  }
   const std::size_t pinned = pin_untied_groups(w.rows, w.fluid, w.scale, w.solver.b, w.solver.x, w.groups);
   compress_rows(w.rows, w.solver.A);
   PressureSolveAttempts attempts;
@@ -181,6 +198,7 @@ void Isph<D>::solve_pressure(const CellList<D>& cells, ParticleSet<D>& ps, doubl
   last_ = solve_stats(attempts, w.rows, ps, pinned);
   if (!attempts.ok()) throw RunError(solve_failure_text(attempts, s_.solver, step, t, last_.unknowns, last_.surface));
   if (last_.retries > 0) ++retried_;
+  if (pinned > 0) center_untied_groups(w.fluid, w.solver.x, w.groups);
   for (std::size_t i = 0; i < ps.size(); ++i) ps.p[i] = static_cast<real>(w.solver.x[static_cast<Eigen::Index>(i)]);
 }
 
@@ -246,6 +264,7 @@ double Isph<D>::step(IntegratorState& st, const CellList<D>& cells, ParticleSet<
     }
   }
   move_walls(ps, t, t + dt);
+  if (ranks_) ranks_->refresh(ps);  // the halo at r*, as its owners predicted it
   {
     ScopedTimer timer(slot(&StageTimes::pairs));
     detect_free_surface(cells, ps, s_.kernel, s_.h, s_.free_surface, ps.free_surface, surface_indicator_);
@@ -283,9 +302,10 @@ double Isph<D>::step(IntegratorState& st, const CellList<D>& cells, ParticleSet<
       else
         ps.pos[i] = ps.pos_old[i] + (ps.vel_old[i] + ps.vel[i]) * half;  // (22e)
       ps.acc[i] = (ps.vel[i] - ps.vel_old[i]) * (real(1) / rdt);     // du/dt of the step
-      amax2 = std::max(amax2, norm2(ps.acc[i]));
+      if (held(i)) amax2 = std::max(amax2, norm2(ps.acc[i]));  // a halo copy far out lacks neighbours
     }
   }
+  if (ranks_) amax2 = static_cast<real>(ranks_->max(double(amax2)));
   st.limits.max_accel = std::sqrt(amax2);
   ++st.step;
   return dt;

@@ -113,6 +113,27 @@ struct PressureSolveStats {
 
 template <int D>
 struct IsphPressureWork;  // schemes/isph_pressure.hpp
+struct PressureSolveAttempts;  // schemes/isph_pressure.hpp
+
+// What a run over several ranks gives the scheme (parallel/isph_ranks.hpp: MPI and hypre): each
+// rank assembles the rows of the particles it holds, its own and its halo's, as one process does;
+// this finishes them over the ranks. Every rank calls each function at the same point of a step.
+template <int D>
+class IsphRanks {
+ public:
+  virtual ~IsphRanks() = default;
+  // Per local particle: 1 for a halo copy (a copy's row is assembled but not solved here).
+  virtual const std::vector<std::uint8_t>& halo() const = 0;
+  // The halo's position, velocity, density and pressure from their owners.
+  virtual void refresh(ParticleSet<D>& ps) = 0;
+  virtual double max(double v) const = 0;  // over the ranks
+  // pin_untied_groups over the ranks (a group may span several), the solve of the owned rows with
+  // the settings and their retries, the pressure of every local particle into ps.p (the owned
+  // from the solve, the halo's from their owners), and `stats` summed over the ranks.
+  virtual PressureSolveAttempts solve(IsphPressureWork<D>& w, ParticleSet<D>& ps, const PressureSolverSettings& s,
+                                      const std::vector<PressureSolverSettings>& retries, PressureSolveStats& stats) = 0;
+};
+
 
 // The pressure solve's buffers (schemes/isph_pressure.hpp), kept from step to step so that a step
 // in steady state allocates only inside Eigen's solvers; a copy of the scheme starts with empty ones.
@@ -160,6 +181,9 @@ class Isph {
   bool any_moving_wall() const;
 
   void set_timers(StageTimes* t) { times_ = t; }
+  // A run over several ranks: the halo's refresh between the passes, maxima over the ranks and the
+  // pressure solve over the ranks (nullptr: one process).
+  void set_ranks(IsphRanks<D>* r) { ranks_ = r; }
   const PressureSolveStats& last_solve() const { return last_; }
   // Steps whose solve converged only on a retry (isph.retry), since this object was made.
   std::uint64_t retried_steps() const { return retried_; }
@@ -167,7 +191,9 @@ class Isph {
  private:
   double* slot(double StageTimes::*m) const { return times_ ? &(times_->*m) : nullptr; }
   void solve_pressure(const CellList<D>& cells, ParticleSet<D>& ps, double t, double dt, std::uint64_t step) const;
+  bool held(std::size_t i) const;  // owned by this rank (every particle of one process)
   StageTimes* times_ = nullptr;
+  IsphRanks<D>* ranks_ = nullptr;
   mutable PressureSolveStats last_;
   mutable std::uint64_t retried_ = 0;
   mutable std::vector<Vec<D>> guard_;  // the wall guard's acceleration of each particle at r^n

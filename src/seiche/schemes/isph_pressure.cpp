@@ -71,8 +71,9 @@ std::size_t drop_references_to_dry_walls(PpeRows& rows, const std::vector<char>&
 // the fluid rows' source (div u*/dt, before the rows were scaled by `scale`) is removed, as the
 // Neumann problem's solvability asks (the discrete divergence sums to zero only to round-off
 // and the lattice error), and the fluid particle nearest the group's middle in index order is
-// given p = 0, the reference of that group's pressure (a constant, which moves nothing); returns
-// the number of groups so fixed.
+// given p = 0 in the solve, the reference of that group's pressure (a constant, which moves
+// nothing; center_untied_groups then sets the constant by the group's mean); returns the number of
+// groups so fixed.
 std::size_t pin_untied_groups(PpeRows& rows, const std::vector<char>& fluid, const std::vector<double>& scale,
                               Eigen::VectorXd& b, Eigen::VectorXd& x, PpeGroupScratch& g) {
   const std::size_t n = rows.size();
@@ -132,6 +133,34 @@ std::size_t pin_untied_groups(PpeRows& rows, const std::vector<char>& fluid, con
     ++pinned;
   }
   return pinned;
+}
+
+// After the solve: each group pin_untied_groups fixed, its pressure shifted by a constant so that
+// its fluid particles' mean pressure is zero (the pinned particle is a choice of the method, which a
+// run over ranks makes otherwise: the mean is not).
+void center_untied_groups(const std::vector<char>& fluid, Eigen::VectorXd& x, PpeGroupScratch& g) {
+  const std::size_t n = static_cast<std::size_t>(x.size());
+  constexpr std::uint32_t none = ~std::uint32_t(0);
+  auto find = [&](std::uint32_t i) {
+    while (g.parent[i] != i) i = g.parent[i] = g.parent[g.parent[i]];
+    return i;
+  };
+  std::vector<double>&sum = g.source, &count = g.count;  // by group root, reused
+  bool any = false;
+  for (std::size_t r = 0; r < n; ++r) any = any || g.reference[r] != none;
+  if (!any) return;
+  sum.assign(n, 0.0);
+  count.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t r = find(static_cast<std::uint32_t>(i));
+    if (g.reference[r] == none || !fluid[i]) continue;
+    sum[r] += x[static_cast<Eigen::Index>(i)];
+    count[r] += 1;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t r = find(static_cast<std::uint32_t>(i));
+    if (g.reference[r] != none && count[r] > 0) x[static_cast<Eigen::Index>(i)] -= sum[r] / count[r];
+  }
 }
 
 // The rows have their columns sorted: A's compressed row storage is filled directly, in place.

@@ -5,6 +5,7 @@
 //   size_rows                  room for each row: its particle's neighbour count
 //   assemble_rows              one row per particle: fluid_row, surface_row or wall_row
 //   drop_references_to_dry_walls, pin_untied_groups   edits of the assembled rows
+//   center_untied_groups       after the solve: a pinned group's mean fluid pressure made zero
 //   compress_rows              the rows as Eigen's compressed sparse matrix
 //   solve_with_retries         solve_attempt with the settings, then with retry_settings
 //   solve_failure_text         the error of a solve that did not converge
@@ -336,6 +337,8 @@ std::size_t drop_references_to_dry_walls(PpeRows& rows, const std::vector<char>&
                                          Eigen::VectorXd& b);
 std::size_t pin_untied_groups(PpeRows& rows, const std::vector<char>& fluid, const std::vector<double>& scale,
                               Eigen::VectorXd& b, Eigen::VectorXd& x, PpeGroupScratch& g);
+// After the solve: each pinned group's pressure less its fluid particles' mean.
+void center_untied_groups(const std::vector<char>& fluid, Eigen::VectorXd& x, PpeGroupScratch& g);
 
 // ---- The solve (isph_pressure.cpp).
 
