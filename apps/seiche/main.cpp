@@ -136,7 +136,7 @@ int seiche_main(int argc, char** argv) {
   CLI::App app{"Seiche: smoothed particle hydrodynamics for free-surface flows"};
   app.set_version_flag("--version", std::string("seiche ") + SEICHE_VERSION + " (" + seiche::precision_name +
                                         " precision, OpenMP, " +
-                                        (seiche::parallel::built_with_mpi() ? "MPI with Zoltan's RCB" : "no MPI") +
+                                        (seiche::parallel::built_with_mpi() ? "MPI with Zoltan's RCB and hypre" : "no MPI") +
                                         ", built for " + seiche::compiled_isa() +
                                         "; this processor: " + seiche::cpu_isa() + ")");
   app.require_subcommand(1);

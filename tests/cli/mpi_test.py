@@ -3,7 +3,8 @@
 and 3 ranks writes the same bytes (every frame, the PVD, every probe series) as one process, for
 WCSPH, Riemann SPH with shifting, a 3-D case, walls that move and turn, a periodic channel and
 turbulent channels (SPS, k-epsilon); ISPH (hypre's solve over the ranks) on 2 and 3 ranks within
-stated bounds of one process, a dam break and a closed box; a run stopped by Ctrl-C on
+stated bounds of one process, a dam break and a closed box; frames written in pieces, one per
+rank, that hold the one-process frame bit for bit; a run stopped by Ctrl-C on
 3 ranks and continued on 2 ends with the bytes of a run never stopped; kill -9 of one rank ends
 every rank, leaves the last checkpoint whole, and a restart on one process from it ends like the
 uninterrupted run; what cannot run distributed yet is refused with the key and the reason.
@@ -132,6 +133,31 @@ def close_frames(a, b, dp):
             worst[k] = max(worst[k], v / bound)
     return "positions {:.2f}, velocities {:.2f}, pressures {:.2f} of their bounds".format(*worst)
 
+def same_pieces(one, d, name, ranks):
+    """Each frame of run d, in pieces (a .pvtu listing one VTU per rank), against run one's single
+    VTU: the same particles with the same values, bit for bit, once sorted by identity; the PVD
+    lists the .pvtu files at the same times. Returns the number of frames."""
+    import re as regex
+    import meshio, numpy as np
+    pvd_one = open(os.path.join(one, name + ".pvd")).read()
+    pvd = open(os.path.join(d, name + ".pvd")).read()
+    assert pvd == pvd_one.replace(".vtu", ".pvtu"), (pvd[:300], pvd_one[:300])
+    frames = sorted(f for f in os.listdir(os.path.join(one, "frames")))
+    for f in frames:
+        pvtu = os.path.join(d, "frames", f.replace(".vtu", ".pvtu"))
+        sources = regex.findall(r'<Piece Source="([^"]+)"/>', open(pvtu).read())
+        assert len(sources) == ranks, sources
+        parts = [meshio.read(os.path.join(d, "frames", s)) for s in sources]
+        whole = meshio.read(os.path.join(one, "frames", f))
+        ids = np.concatenate([np.ravel(p.point_data["id"]) for p in parts])
+        order, ref = np.argsort(ids), np.argsort(np.ravel(whole.point_data["id"]))
+        assert np.array_equal(np.concatenate([p.points for p in parts])[order], whole.points[ref]), f
+        assert set(parts[0].point_data) == set(whole.point_data), (set(parts[0].point_data), set(whole.point_data))
+        for k, v in whole.point_data.items():
+            got = np.concatenate([p.point_data[k] for p in parts])[order]
+            assert np.array_equal(got, v[ref]), (f, k)
+    return len(frames)
+
 # The checkpoint's fields that every step recomputes before reading them (the rates of the last
 # step, say) are left in whatever order a sort left them: the checkpoint is compared by what a
 # restart from it does (below), not byte for byte.
@@ -170,8 +196,21 @@ with tempfile.TemporaryDirectory() as top:
             n = same_bytes(one, d, f"{name} on {ranks} rank(s)")
         print(f"ok: {name}: 1, 2 and 3 ranks write the bytes of one process ({n} files)")
 
-    path = os.path.join(top, "wcsph.toml")
+    # Frames in pieces (output.frame_pieces): each rank writes its own particles and the root a
+    # .pvtu listing the pieces; together they hold the one-process frame's particles and values,
+    # bit for bit; the probe series are its bytes.
+    pieces = os.path.join(top, "pieces.toml")
+    open(pieces, "w").write(edit(CASES["wcsph"], [("[output]\n", "[output]\nframe_pieces = true\n")]))
+    d = os.path.join(top, "pieces_3")
+    r = run([pieces, "-o", d], 3)
+    assert r.returncode == 0, r.stderr
     one = os.path.join(top, "wcsph_one")
+    for f in sorted(os.listdir(os.path.join(one, "probes"))):
+        assert open(os.path.join(one, "probes", f), "rb").read() == open(os.path.join(d, "probes", f), "rb").read(), f
+    n = same_pieces(one, d, "dam_break_2d", 3)
+    print(f"ok: frames in pieces on 3 ranks hold the one process's {n} frames bit for bit")
+
+    path = os.path.join(top, "wcsph.toml")
     # Ctrl-C (mpirun passes SIGINT to every rank) on 3 ranks, --restart on 2.
     d = os.path.join(top, "stopped")
     p = subprocess.Popen([mpirun, "--oversubscribe", "-n", "3", seiche, "run", "-q", path, "-o", d],

@@ -1535,6 +1535,7 @@ CaseSpec read_root(const toml::table& root, const std::string& file, std::string
   if (c.output_dir.empty()) r.fail("output.directory", "must not be empty");
   r.read("output.frame_interval", c, c.end_time / 50);
   r.read("output.checkpoint_interval", c, c.end_time / 10);
+  r.read("output.frame_pieces", c);
   r.read("output.log_interval", c);
   r.read("probes.interval", c, c.frame_interval / 20);
   r.read("probes.forces", c);

@@ -726,6 +726,12 @@ std::vector<KeySpec> make_schema() {
   s.push_back(lands(key("output.directory", VT::String, "results/<case.name>", "",
                   "Where frames, probes and checkpoints go (relative to the working directory). `seiche run -o` overrides it."), &CaseSpec::output_dir));
   s.push_back(lands(positive(key("output.frame_interval", VT::Real, "end_time / 50", "s", "Simulated time between VTU frames.")), &CaseSpec::frame_interval));
+  s.push_back(lands(defaults_to(key("output.frame_pieces", VT::Boolean, "", "",
+                           "On several MPI ranks: each rank writes its own particles as one piece of each frame "
+                           "(frames/<case.name>_<n>/<rank>.vtu) and the root a .pvtu that lists the pieces (ParaView opens it, "
+                           "or the .pvd, as one frame), so that no frame is gathered on one rank. false: the root gathers "
+                           "the particles and writes one .vtu, the bytes one process writes. One process writes one .vtu "
+                           "either way."), false), &CaseSpec::frame_pieces));
   s.push_back(lands(positive(key("output.checkpoint_interval", VT::Real, "end_time / 10", "s",
                            "Simulated time between checkpoints (one is also written at the end).")), &CaseSpec::checkpoint_interval));
   s.push_back(lands(defaults_to(positive(key("output.log_interval", VT::Real, "", "s (wall clock)",

@@ -125,6 +125,7 @@ struct CaseSpec {
   // [output]
   std::string output_dir;
   double frame_interval = 0, checkpoint_interval = 0, log_interval = 0;
+  bool frame_pieces = false;  // on several MPI ranks: one piece per rank and a .pvtu per frame
   // [probes]
   double probe_interval = 0;
   bool probe_forces = false;  // probes/forces.csv: the fluid's load on every wall block

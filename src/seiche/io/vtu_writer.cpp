@@ -52,26 +52,42 @@ AppendedArray generated(const char* name, int components, std::size_t n, Gen gen
           }};
 }
 
+// A frame's arrays: the point data, the points, the cells (one vertex per particle).
+struct FrameArrays {
+  std::vector<AppendedArray> point_data;
+  AppendedArray points;
+  std::vector<AppendedArray> cells;
+};
+
+template <int D>
+FrameArrays frame_arrays(const ParticleSet<D>& ps) {
+  const std::size_t n = ps.size();
+  auto padded = [](const std::vector<Vec<D>>& v) {
+    return [&v](std::size_t i, int c) { return c < D ? v[i][c] : real(0); };
+  };
+  FrameArrays f;
+  f.point_data = {generated<real>("velocity", 3, n, padded(ps.vel)), direct("pressure", ps.p), direct("density", ps.rho),
+                  direct("kind", ps.kind), direct("material", ps.material), direct("id", ps.id), direct("group", ps.group)};
+  if (!ps.free_surface.empty()) f.point_data.push_back(direct("free_surface", ps.free_surface));  // ISPH, shifting
+  if (!ps.eddy_viscosity.empty()) f.point_data.push_back(direct("eddy_viscosity", ps.eddy_viscosity));  // turbulence models
+  if (!ps.tke.empty()) f.point_data.push_back(direct("tke", ps.tke));  // k-epsilon
+  if (!ps.epsilon.empty()) f.point_data.push_back(direct("epsilon", ps.epsilon));
+  f.points = generated<real>("position", 3, n, padded(ps.pos));
+  f.cells = {generated<std::int32_t>("connectivity", 1, n, [](std::size_t i, int) { return static_cast<std::int32_t>(i); }),
+             generated<std::int32_t>("offsets", 1, n, [](std::size_t i, int) { return static_cast<std::int32_t>(i + 1); }),
+             generated<std::uint8_t>("types", 1, n, [](std::size_t, int) { return std::uint8_t(1); })};  // VTK_VERTEX
+  return f;
+}
+
 }  // namespace
 
 template <int D>
 void write_vtu(const std::string& path, const ParticleSet<D>& ps, double time) {
   const std::size_t n = ps.size();
-  auto padded = [](const std::vector<Vec<D>>& v) {
-    return [&v](std::size_t i, int c) { return c < D ? v[i][c] : real(0); };
-  };
-  std::vector<AppendedArray> point_data = {
-      generated<real>("velocity", 3, n, padded(ps.vel)), direct("pressure", ps.p), direct("density", ps.rho),
-      direct("kind", ps.kind), direct("material", ps.material), direct("id", ps.id), direct("group", ps.group)};
-  if (!ps.free_surface.empty()) point_data.push_back(direct("free_surface", ps.free_surface));  // ISPH, shifting
-  if (!ps.eddy_viscosity.empty()) point_data.push_back(direct("eddy_viscosity", ps.eddy_viscosity));  // turbulence models
-  if (!ps.tke.empty()) point_data.push_back(direct("tke", ps.tke));  // k-epsilon
-  if (!ps.epsilon.empty()) point_data.push_back(direct("epsilon", ps.epsilon));
-  AppendedArray points = generated<real>("position", 3, n, padded(ps.pos));
-  std::vector<AppendedArray> cells = {
-      generated<std::int32_t>("connectivity", 1, n, [](std::size_t i, int) { return static_cast<std::int32_t>(i); }),
-      generated<std::int32_t>("offsets", 1, n, [](std::size_t i, int) { return static_cast<std::int32_t>(i + 1); }),
-      generated<std::uint8_t>("types", 1, n, [](std::size_t, int) { return std::uint8_t(1); })};  // VTK_VERTEX
+  const FrameArrays f = frame_arrays(ps);
+  const std::vector<AppendedArray>& point_data = f.point_data;
+  const AppendedArray& points = f.points;
+  const std::vector<AppendedArray>& cells = f.cells;
 
   std::uint64_t offset = 0;
   auto header = [&](const AppendedArray& a) {
@@ -133,7 +149,29 @@ void write_pvd(const std::string& path, const std::vector<PvdEntry>& entries) {
   write_file_atomically(path, xml);
 }
 
+template <int D>
+void write_pvtu(const std::string& path, const ParticleSet<D>& sample, const std::vector<std::string>& pieces) {
+  const FrameArrays f = frame_arrays(sample);
+  auto header = [](const AppendedArray& a) {
+    return fmt::format("      <PDataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\"/>\n", a.type, a.name, a.components);
+  };
+  std::string xml;
+  xml += R"(<?xml version="1.0"?>)" "\n";
+  xml += R"(<VTKFile type="PUnstructuredGrid" version="1.0" byte_order="LittleEndian" header_type="UInt64">)" "\n";
+  xml += "  <PUnstructuredGrid GhostLevel=\"0\">\n";
+  xml += "    <PPointData Scalars=\"pressure\" Vectors=\"velocity\">\n";
+  for (const auto& a : f.point_data) xml += header(a);
+  xml += "    </PPointData>\n    <PPoints>\n" + header(f.points) + "    </PPoints>\n    <PCells>\n";
+  for (const auto& a : f.cells) xml += header(a);
+  xml += "    </PCells>\n";
+  for (const auto& p : pieces) xml += fmt::format("    <Piece Source=\"{}\"/>\n", xml_escaped(p));
+  xml += "  </PUnstructuredGrid>\n</VTKFile>\n";
+  write_file_atomically(path, xml);
+}
+
 template void write_vtu<2>(const std::string&, const ParticleSet<2>&, double);
 template void write_vtu<3>(const std::string&, const ParticleSet<3>&, double);
+template void write_pvtu<2>(const std::string&, const ParticleSet<2>&, const std::vector<std::string>&);
+template void write_pvtu<3>(const std::string&, const ParticleSet<3>&, const std::vector<std::string>&);
 
 }  // namespace seiche

@@ -1,6 +1,6 @@
 #pragma once
-// ParaView output: one VTU file (XML UnstructuredGrid, raw appended binary) per frame, and a
-// PVD collection that lists the frames with their times.
+// ParaView output: one VTU file (XML UnstructuredGrid, raw appended binary) per frame, or one per
+// rank and a PVTU that lists them, and a PVD collection that lists the frames with their times.
 
 #include <string>
 #include <vector>
@@ -12,6 +12,11 @@ namespace seiche {
 // Point data written: velocity, pressure, density, kind (0 fluid, 1 wall), id, group.
 template <int D>
 void write_vtu(const std::string& path, const ParticleSet<D>& ps, double time);
+
+// A frame in pieces (a run over MPI ranks): the .pvtu that lists the pieces' files (relative to
+// it), each a VTU of write_vtu with the arrays `sample` has (any piece's particle set).
+template <int D>
+void write_pvtu(const std::string& path, const ParticleSet<D>& sample, const std::vector<std::string>& pieces);
 
 struct PvdEntry {
   double time;

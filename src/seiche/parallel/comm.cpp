@@ -58,34 +58,45 @@ void Comm::abort(int code) {
 
 namespace {
 template <class T>
-T reduce(T v, MPI_Datatype type, MPI_Op op, bool started) {
+T reduce(T v, MPI_Datatype type, MPI_Op op, bool started, std::uint64_t& calls) {
   if (!started) return v;
   T out{};
+  ++calls;
   MPI_Allreduce(&v, &out, 1, type, op, MPI_COMM_WORLD);
   return out;
 }
 }  // namespace
 
-double Comm::max(double v) const { return reduce(v, MPI_DOUBLE, MPI_MAX, started_); }
-double Comm::min(double v) const { return reduce(v, MPI_DOUBLE, MPI_MIN, started_); }
-double Comm::sum(double v) const { return reduce(v, MPI_DOUBLE, MPI_SUM, started_); }
-std::uint64_t Comm::sum(std::uint64_t v) const { return reduce(v, MPI_UINT64_T, MPI_SUM, started_); }
-std::uint64_t Comm::max(std::uint64_t v) const { return reduce(v, MPI_UINT64_T, MPI_MAX, started_); }
-bool Comm::any(bool v) const { return reduce(v ? 1 : 0, MPI_INT, MPI_MAX, started_) != 0; }
+double Comm::max(double v) const { return reduce(v, MPI_DOUBLE, MPI_MAX, started_, collectives_); }
+double Comm::min(double v) const { return reduce(v, MPI_DOUBLE, MPI_MIN, started_, collectives_); }
+double Comm::sum(double v) const { return reduce(v, MPI_DOUBLE, MPI_SUM, started_, collectives_); }
+std::uint64_t Comm::sum(std::uint64_t v) const { return reduce(v, MPI_UINT64_T, MPI_SUM, started_, collectives_); }
+std::uint64_t Comm::max(std::uint64_t v) const { return reduce(v, MPI_UINT64_T, MPI_MAX, started_, collectives_); }
+bool Comm::any(bool v) const { return reduce(v ? 1 : 0, MPI_INT, MPI_MAX, started_, collectives_) != 0; }
 
 void Comm::max(double* v, int n) const {
-  if (started_) MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  if (started_) {
+    ++collectives_;
+    MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  }
 }
 void Comm::sum(double* v, int n) const {
-  if (started_) MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  if (started_) {
+    ++collectives_;
+    MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  }
 }
 void Comm::sum(std::int64_t* v, int n) const {
-  if (started_) MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
+  if (started_) {
+    ++collectives_;
+    MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
+  }
 }
 
 std::uint64_t Comm::exclusive_sum(std::uint64_t v) const {
   if (!started_) return 0;
   std::uint64_t below = 0;
+  ++collectives_;
   MPI_Exscan(&v, &below, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
   return rank_ == 0 ? 0 : below;  // MPI leaves the root's undefined
 }
@@ -93,9 +104,13 @@ std::uint64_t Comm::exclusive_sum(std::uint64_t v) const {
 void Comm::broadcast(std::vector<char>& bytes) const {
   if (!started_) return;
   std::uint64_t n = bytes.size();
+  ++collectives_;
   MPI_Bcast(&n, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
   bytes.resize(n);
-  if (n) MPI_Bcast(bytes.data(), static_cast<int>(n), MPI_BYTE, 0, MPI_COMM_WORLD);
+  if (n) {
+    ++collectives_;
+    MPI_Bcast(bytes.data(), static_cast<int>(n), MPI_BYTE, 0, MPI_COMM_WORLD);
+  }
 }
 
 void Comm::exchange(const std::vector<std::vector<char>>& send, std::vector<std::vector<char>>& recv) const {
@@ -106,6 +121,7 @@ void Comm::exchange(const std::vector<std::vector<char>>& send, std::vector<std:
   }
   std::vector<std::uint64_t> out(static_cast<std::size_t>(size_)), in(static_cast<std::size_t>(size_));
   for (int r = 0; r < size_; ++r) out[static_cast<std::size_t>(r)] = send[static_cast<std::size_t>(r)].size();
+  ++collectives_;
   MPI_Alltoall(out.data(), 1, MPI_UINT64_T, in.data(), 1, MPI_UINT64_T, MPI_COMM_WORLD);
   std::vector<MPI_Request> req;
   for (int r = 0; r < size_; ++r) {
@@ -123,6 +139,8 @@ void Comm::exchange(const std::vector<std::vector<char>>& send, std::vector<std:
   for (int r = 0; r < size_; ++r) {
     const auto k = static_cast<std::size_t>(r);
     if (r == rank_ || send[k].empty()) continue;
+    sent_bytes_ += send[k].size();
+    ++sent_messages_;
     req.emplace_back();
     MPI_Isend(send[k].data(), static_cast<int>(send[k].size()), MPI_BYTE, r, 7, MPI_COMM_WORLD, &req.back());
   }
@@ -137,6 +155,7 @@ void Comm::gather(const std::vector<char>& mine, std::vector<char>& all) const {
   }
   const int n = static_cast<int>(mine.size());
   std::vector<int> sizes(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_));
+  ++collectives_;
   MPI_Gather(&n, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
   int total = 0;
   if (rank_ == 0)
@@ -145,6 +164,7 @@ void Comm::gather(const std::vector<char>& mine, std::vector<char>& all) const {
       total += sizes[static_cast<std::size_t>(r)];
     }
   if (rank_ == 0) all.resize(static_cast<std::size_t>(total));
+  ++collectives_;
   MPI_Gatherv(mine.data(), n, MPI_BYTE, all.data(), sizes.data(), offsets.data(), MPI_BYTE, 0, MPI_COMM_WORLD);
 }
 
@@ -152,13 +172,18 @@ std::string Comm::first_message(const std::string& local) const {
   if (!started_) return local;
   const int mine = local.empty() ? size_ : rank_;
   int first = size_;
+  ++collectives_;
   MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
   if (first == size_) return {};
   std::uint64_t n = rank_ == first ? local.size() : 0;
+  ++collectives_;
   MPI_Bcast(&n, 1, MPI_UINT64_T, first, MPI_COMM_WORLD);
   std::string out(n, '\0');
   if (rank_ == first) out = local;
-  if (n) MPI_Bcast(out.data(), static_cast<int>(n), MPI_CHAR, first, MPI_COMM_WORLD);
+  if (n) {
+    ++collectives_;
+    MPI_Bcast(out.data(), static_cast<int>(n), MPI_CHAR, first, MPI_COMM_WORLD);
+  }
   return out;
 }
 

@@ -46,6 +46,12 @@ class Comm {
   // Personalised exchange: send[r] goes to rank r, recv[r] is what rank r sent here (sizes
   // exchanged first; only non-empty messages travel).
   void exchange(const std::vector<std::vector<char>>& send, std::vector<std::vector<char>>& recv) const;
+  // What exchange() has sent to other ranks from this rank: bytes and messages (the halo's
+  // traffic; the gathers of outputs are not counted).
+  std::uint64_t sent_bytes() const { return sent_bytes_; }
+  std::uint64_t sent_messages() const { return sent_messages_; }
+  // The collective operations (reductions, broadcasts, gathers, exchange's size exchange) called.
+  std::uint64_t collectives() const { return collectives_; }
   // The root receives every rank's bytes in rank order (its own first); other ranks get nothing.
   void gather(const std::vector<char>& mine, std::vector<char>& all) const;
   // The message of the lowest rank that has one (empty where none has), on every rank.
@@ -55,6 +61,7 @@ class Comm {
  private:
   int rank_ = 0, size_ = 1;
   bool started_ = false;
+  mutable std::uint64_t sent_bytes_ = 0, sent_messages_ = 0, collectives_ = 0;
 };
 
 // Whether an MPI launcher started this process (what init() would act on).

@@ -320,6 +320,18 @@ ParticleSet<D> Domain<D>::gather(ParticleSet<D>& ps, const std::vector<std::uint
 }
 
 template <int D>
+ParticleSet<D> Domain<D>::owned_copy(ParticleSet<D>& ps) const {
+  std::vector<std::uint32_t> mine;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (!halo_[i]) mine.push_back(static_cast<std::uint32_t>(i));
+  std::vector<char> bytes;
+  pack(ps, enabled_, mine, bytes);
+  ParticleSet<D> out;
+  append(out, enabled_, bytes);
+  return out;
+}
+
+template <int D>
 DecompositionStats Domain<D>::stats() const {
   DecompositionStats s;
   const auto mine = static_cast<std::uint64_t>(owned_);
@@ -329,6 +341,11 @@ DecompositionStats Domain<D>::stats() const {
   s.halo_total = comm_.sum(static_cast<std::uint64_t>(halo_.size() - owned_));
   s.imbalance = imbalance_;
   s.balances = part_.balances();
+  // Each rebuild() but the first ends a step.
+  const double steps = double(std::max<std::uint64_t>(rebuilds_, 2) - 1) * comm_.size();
+  s.bytes_per_step = double(comm_.sum(comm_.sent_bytes())) / steps;
+  s.messages_per_step = double(comm_.sum(comm_.sent_messages())) / steps;
+  s.collectives_per_step = double(comm_.collectives()) * comm_.size() / steps;
   return s;
 }
 

@@ -35,6 +35,10 @@ struct DecompositionStats {
   std::uint64_t halo_total = 0;  // halo copies, over the ranks
   double imbalance = 1;          // the largest rank's weight over the mean
   int balances = 0;              // how many times the domain was cut
+  // The halo's traffic (refreshes, rebuilds, migration; parallel::Comm::exchange) per step and per
+  // rank, averaged over the steps so far and the ranks: bytes and messages sent.
+  double bytes_per_step = 0, messages_per_step = 0;
+  double collectives_per_step = 0;  // reductions, broadcasts, gathers (every rank calls each)
 };
 
 template <int D>
@@ -84,6 +88,8 @@ class Domain {
   // Every rank's owned particles (those `pick` marks, when given) on the root, in rank order (an
   // empty set elsewhere): sort them by cell and identity before reading them.
   ParticleSet<D> gather(ParticleSet<D>& ps, const std::vector<std::uint8_t>* pick = nullptr) const;
+  // This rank's owned particles as a set of their own, in their order here (local).
+  ParticleSet<D> owned_copy(ParticleSet<D>& ps) const;
   // Totals over the ranks (collective).
   DecompositionStats stats() const;
 

@@ -868,6 +868,28 @@ void Simulation<D>::write_frame() {
   ++rs_.frame_index;
 }
 
+// A frame in pieces (output.frame_pieces, several ranks): each rank writes its own particles as
+// frames/<name>_<n>/<rank>.vtu, the root the .pvtu that lists them once all are written.
+template <int D>
+void Simulation<D>::write_frame_pieces() {
+  const parallel::Comm& comm = domain_->comm();
+  const std::string name = fmt::format("{}_{:06d}", spec_.name, rs_.frame_index);
+  const std::string folder = dir_ + "/frames/" + name;
+  if (writer_) fs::create_directories(folder);
+  comm.barrier();
+  const ParticleSet<D> mine = domain_->owned_copy(ps_);
+  write_vtu<D>(fmt::format("{}/{:04d}.vtu", folder, comm.rank()), mine, rs_.time);
+  comm.barrier();  // every piece is on disk before the root lists it
+  if (writer_) {
+    std::vector<std::string> pieces;
+    for (int r = 0; r < comm.size(); ++r) pieces.push_back(fmt::format("{}/{:04d}.vtu", name, r));
+    write_pvtu<D>(folder + ".pvtu", mine, pieces);
+    rs_.frames.push_back({rs_.time, "frames/" + name + ".pvtu"});
+    write_pvd(dir_ + "/" + spec_.name + ".pvd", rs_.frames);
+  }
+  ++rs_.frame_index;
+}
+
 // Water beyond an open face of a container (above the top of a tank's walls) may spill over the
 // walls: said once per block, with what to change.
 template <int D>
@@ -1129,6 +1151,10 @@ void Simulation<D>::observe(Final final) {
     rs_.next_checkpoint = next_output_time(rs_.time, spec_.checkpoint_interval, eps);
   std::vector<double> global;
   if (due[1]) global = global_series();
+  if (due[0] && domain_ && spec_.frame_pieces) {  // each rank its piece: the frame is not gathered
+    write_frame_pieces();
+    due[0] = 0;
+  }
   if (due[0] || due[2])
     on_whole_set([&] {
       if (due[0]) write_frame();
@@ -1181,9 +1207,11 @@ RunSummary Simulation<D>::run() {
   if (domain_) {
     const parallel::DecompositionStats st = domain_->stats();
     sum.decomposition = fmt::format("Ranks: {}, the domain cut {} time(s) (re-balanced when a rank carried 10 % above the "
-                                    "mean); at the end {} to {} particles per rank, {} halo copies ({:.1f} % of the particles)",
+                                    "mean); at the end {} to {} particles per rank, {} halo copies ({:.1f} % of the particles); "
+                                    "the halo's traffic {:.1f} kB in {:.1f} messages per step and rank, {:.1f} collective calls per step",
                                     domain_->comm().size(), st.balances, st.owned_min, st.owned_max, st.halo_total,
-                                    100.0 * double(st.halo_total) / double(std::max<std::uint64_t>(st.owned_total, 1)));
+                                    100.0 * double(st.halo_total) / double(std::max<std::uint64_t>(st.owned_total, 1)),
+                                    st.bytes_per_step / 1e3, st.messages_per_step, st.collectives_per_step);
   }
   sum.wall_seconds = seconds_since(wall0);
   sum.sim_time = rs_.time;

@@ -112,6 +112,7 @@ class Simulation {
   enum class Final { No, End, Stopped };  // an ordinary step, the run's end, a stop on request
   void observe(Final final);
   void write_frame();
+  void write_frame_pieces();  // output.frame_pieces on several ranks (collective)
   // The global series' values (energies, mass, momentum, counts; over every rank, summed exactly
   // so that the order of the particles does not enter), and the probes' row with them.
   std::vector<double> global_series();
