@@ -176,17 +176,23 @@ def wait_for(path, p, seconds=300):
         assert time.time() < deadline and p.poll() is None, f"the run did not get to {path}"
         time.sleep(0.05)
 
+def runs(top, name, text, rank_counts):
+    """Writes the case, runs it as one process (NAME_one), then on each rank count (NAME_<ranks>),
+    each checked to end well; yields (one, ranks, output directory, result) after each."""
+    path = os.path.join(top, name + ".toml")
+    open(path, "w").write(text)
+    one = os.path.join(top, name + "_one")
+    r = run([path, "-o", one])
+    assert r.returncode == 0, r.stderr
+    for ranks in rank_counts:
+        d = os.path.join(top, f"{name}_{ranks}")
+        r = run([path, "-o", d], ranks)
+        assert r.returncode == 0, (name, ranks, r.stdout, r.stderr)
+        yield one, ranks, d, r
+
 with tempfile.TemporaryDirectory() as top:
     for name, text in CASES.items():
-        path = os.path.join(top, name + ".toml")
-        open(path, "w").write(text)
-        one = os.path.join(top, name + "_one")
-        r = run([path, "-o", one])
-        assert r.returncode == 0, r.stderr
-        for ranks in (1, 2, 3):
-            d = os.path.join(top, f"{name}_{ranks}")
-            r = run([path, "-o", d], ranks)
-            assert r.returncode == 0, (name, ranks, r.stdout, r.stderr)
+        for one, ranks, d, r in runs(top, name, text, (1, 2, 3)):
             if ranks > 1:
                 assert f"on {ranks} MPI ranks" in r.stdout, r.stdout
                 cuts = re.search(r"Ranks: \d+, the domain cut (\d+) time", r.stdout)
@@ -251,15 +257,7 @@ with tempfile.TemporaryDirectory() as top:
     # break's last, shortened step: its length follows the time's round-off); the bounds
     # (close_frames) are 4 to 70 times those.
     for name, text in ISPH_CASES.items():
-        path = os.path.join(top, name + ".toml")
-        open(path, "w").write(text)
-        one = os.path.join(top, name + "_one")
-        r = run([path, "-o", one])
-        assert r.returncode == 0, r.stderr
-        for ranks in (2, 3):
-            d = os.path.join(top, f"{name}_{ranks}")
-            r = run([path, "-o", d], ranks)
-            assert r.returncode == 0, (name, ranks, r.stdout, r.stderr)
+        for one, ranks, d, r in runs(top, name, text, (2, 3)):
             worst = close_frames(one, d, 0.02 if name == "isph_dam" else 0.025)
             solves = read_csv(os.path.join(d, "probes", "solver.csv"))
             assert len(solves) == len(read_csv(os.path.join(one, "probes", "solver.csv"))), "another number of steps"

@@ -39,6 +39,26 @@ struct UntiedGroup {
   std::uint32_t reference = 0;  // the identity of the particle pinned to p = 0
 };
 
+// A Krylov method of hypre's ParCSR interface: its functions, alike in shape for each method.
+struct HypreKrylov {
+  HYPRE_Int (*create)(MPI_Comm, HYPRE_Solver*);
+  HYPRE_Int (*destroy)(HYPRE_Solver);
+  HYPRE_Int (*set_tolerance)(HYPRE_Solver, HYPRE_Real);
+  HYPRE_Int (*set_max_iterations)(HYPRE_Solver, HYPRE_Int);
+  HYPRE_Int (*set_preconditioner)(HYPRE_Solver, HYPRE_PtrToParSolverFcn, HYPRE_PtrToParSolverFcn, HYPRE_Solver);
+  HYPRE_PtrToParSolverFcn setup, solve;
+  HYPRE_Int (*iterations)(HYPRE_Solver, HYPRE_Int*);
+  HYPRE_Int (*residual)(HYPRE_Solver, HYPRE_Real*);
+};
+const HypreKrylov kGmres{HYPRE_ParCSRGMRESCreate, HYPRE_ParCSRGMRESDestroy, HYPRE_ParCSRGMRESSetTol,
+                         HYPRE_ParCSRGMRESSetMaxIter, HYPRE_ParCSRGMRESSetPrecond, HYPRE_ParCSRGMRESSetup,
+                         HYPRE_ParCSRGMRESSolve, HYPRE_ParCSRGMRESGetNumIterations,
+                         HYPRE_ParCSRGMRESGetFinalRelativeResidualNorm};
+const HypreKrylov kBicgstab{HYPRE_ParCSRBiCGSTABCreate, HYPRE_ParCSRBiCGSTABDestroy, HYPRE_ParCSRBiCGSTABSetTol,
+                            HYPRE_ParCSRBiCGSTABSetMaxIter, HYPRE_ParCSRBiCGSTABSetPrecond, HYPRE_ParCSRBiCGSTABSetup,
+                            HYPRE_ParCSRBiCGSTABSolve, HYPRE_ParCSRBiCGSTABGetNumIterations,
+                            HYPRE_ParCSRBiCGSTABGetFinalRelativeResidualNorm};
+
 template <class T>
 std::vector<char> to_bytes(const std::vector<T>& v) {
   std::vector<char> b(v.size() * sizeof(T));
@@ -345,31 +365,21 @@ class HypreIsph final : public IsphRanks<D> {
     }
     const HYPRE_Int most = s.max_iterations < 0 ? static_cast<HYPRE_Int>(std::min<std::uint64_t>(2 * total_, 1u << 30))
                                                 : static_cast<HYPRE_Int>(s.max_iterations);
+    const bool gmres = s.solver == LinearSolverKind::GMRES;
+    const HypreKrylov& m = gmres ? kGmres : kBicgstab;
     HYPRE_Solver k = nullptr;
     HYPRE_Int iterations = 0;
     HYPRE_Real residual = std::numeric_limits<double>::quiet_NaN();
-    if (s.solver == LinearSolverKind::GMRES) {
-      HYPRE_ParCSRGMRESCreate(comm, &k);
-      HYPRE_ParCSRGMRESSetKDim(k, s.gmres_restart);
-      HYPRE_ParCSRGMRESSetTol(k, s.tolerance);
-      HYPRE_ParCSRGMRESSetMaxIter(k, most);
-      HYPRE_ParCSRGMRESSetPrecond(k, pre_solve, pre_setup, pre);
-      HYPRE_ParCSRGMRESSetup(k, sys.pA, sys.pb, sys.px);
-      HYPRE_ParCSRGMRESSolve(k, sys.pA, sys.pb, sys.px);
-      HYPRE_ParCSRGMRESGetNumIterations(k, &iterations);
-      HYPRE_ParCSRGMRESGetFinalRelativeResidualNorm(k, &residual);
-      HYPRE_ParCSRGMRESDestroy(k);
-    } else {
-      HYPRE_ParCSRBiCGSTABCreate(comm, &k);
-      HYPRE_ParCSRBiCGSTABSetTol(k, s.tolerance);
-      HYPRE_ParCSRBiCGSTABSetMaxIter(k, most);
-      HYPRE_ParCSRBiCGSTABSetPrecond(k, pre_solve, pre_setup, pre);
-      HYPRE_ParCSRBiCGSTABSetup(k, sys.pA, sys.pb, sys.px);
-      HYPRE_ParCSRBiCGSTABSolve(k, sys.pA, sys.pb, sys.px);
-      HYPRE_ParCSRBiCGSTABGetNumIterations(k, &iterations);
-      HYPRE_ParCSRBiCGSTABGetFinalRelativeResidualNorm(k, &residual);
-      HYPRE_ParCSRBiCGSTABDestroy(k);
-    }
+    m.create(comm, &k);
+    if (gmres) HYPRE_ParCSRGMRESSetKDim(k, s.gmres_restart);
+    m.set_tolerance(k, s.tolerance);
+    m.set_max_iterations(k, most);
+    m.set_preconditioner(k, pre_solve, pre_setup, pre);
+    m.setup(k, sys.pA, sys.pb, sys.px);
+    m.solve(k, sys.pA, sys.pb, sys.px);
+    m.iterations(k, &iterations);
+    m.residual(k, &residual);
+    m.destroy(k);
     if (pre) HYPRE_ILUDestroy(pre);
     // A finite answer on every rank (the residual is global already).
     std::vector<HYPRE_Real> x(own_.size());
