@@ -2,7 +2,7 @@
 """Runs over several MPI ranks (docs/user-guide.md, "Runs on several ranks"): the same case on 1, 2
 and 3 ranks writes the same bytes (every frame, the PVD, every probe series) as one process, for
 WCSPH, Riemann SPH with shifting, a 3-D case, walls that move and turn, a periodic channel and
-turbulent channels (SPS, k-epsilon); ISPH (hypre's solve over the ranks) on 2 and 3 ranks within
+turbulent channels (the mixing length, SPS, k-epsilon); ISPH (hypre's solve over the ranks) on 2 and 3 ranks within
 stated bounds of one process, a dam break and a closed box; frames written in pieces, one per
 rank, that hold the one-process frame bit for bit; a run stopped by Ctrl-C on
 3 ranks and continued on 2 ends with the bytes of a run never stopped; kill -9 of one rank ends
@@ -50,6 +50,9 @@ CASES = {
         ('file = "flap_gate_opening.csv"', f'file = "{os.path.join(src, "cases", "flap_gate_opening.csv")}"')]),
     # Turbulence in a periodic channel cut across its plates: SPS LES with no-slip walls, and
     # k-epsilon (k and epsilon transported) with Spalding's wall function.
+    # The mixing length, whose wall distance reads walls beyond a rank's halo (the middle rank
+    # of three holds neither plate).
+    "mixing_length": case_text("validation/cases/turbulent_channel_2d.toml", TURB),
     "sps": case_text("validation/cases/turbulent_channel_2d.toml", TURB + [('model = "mixing_length"', 'model = "sps"')]),
     "k_epsilon": case_text("validation/cases/turbulent_channel_2d.toml", TURB + [
         ('model = "mixing_length"', 'model = "k_epsilon"\nwall_function = "spalding"\ninitial_k = 1e-4\ninitial_epsilon = 1e-5'),
@@ -267,11 +270,11 @@ with tempfile.TemporaryDirectory() as top:
             print(f"ok: {name} on {ranks} ranks within the bounds of one process: {worst}")
 
     # What is not distributed yet: refused before the first step, naming the key.
-    mixing = os.path.join(top, "mixing.toml")
-    open(mixing, "w").write(case_text("validation/cases/turbulent_channel_2d.toml", TURB))
-    r = run([mixing, "-o", os.path.join(top, "mixing")], 2)
-    assert r.returncode != 0 and "key 'turbulence.model'" in r.stderr and "runs on one MPI rank only" in r.stderr, r.stderr
-    print("ok: the mixing-length model on 2 ranks is refused:", r.stderr.strip().splitlines()[0][:160])
+    floating = os.path.join(top, "floating.toml")
+    open(floating, "w").write(case_text("cases/floating_box_2d.toml", []))
+    r = run([floating, "-o", os.path.join(top, "floating")], 2)
+    assert r.returncode != 0 and "key 'geometry'" in r.stderr and "runs on one MPI rank only" in r.stderr, r.stderr
+    print("ok: floating bodies on 2 ranks are refused:", r.stderr.strip().splitlines()[0][:160])
 
     # Commands that run as one process say so under mpirun.
     r = subprocess.run([mpirun, "--oversubscribe", "-n", "2", seiche, "validate", "--quick"], capture_output=True, text=True,

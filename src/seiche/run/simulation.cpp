@@ -293,8 +293,10 @@ Simulation<D>::Simulation(const CaseSpec& spec, const RunOptions& opt)
     domain_ = std::make_unique<parallel::Domain<D>>(parallel::Comm::world(), supports * support() + spec_.dp, lo_, hi_,
                                                     periodic);
     out_cells_ = cells_;
-    if (Wcsph<D>* w = std::get_if<Wcsph<D>>(&scheme_))  // the loads on wall blocks: each rank's own particles, summed
+    if (Wcsph<D>* w = std::get_if<Wcsph<D>>(&scheme_)) {  // the loads on wall blocks: each rank's own particles, summed
       w->set_distribution(&domain_->halo_flags(), [this](std::vector<ExactSum>& v) { parallel::reduce_exact(domain_->comm(), v); });
+      w->set_turbulence_walls(ps_);  // every wall, however far from a rank's part (the mixing length)
+    }
     if (Isph<D>* i = std::get_if<Isph<D>>(&scheme_)) {
       isph_ranks_ = parallel::make_isph_ranks(*domain_);
       i->set_ranks(isph_ranks_.get());
@@ -750,8 +752,9 @@ void Simulation<D>::refuse_distributed() const {
   for (std::size_t g = 0; g < spec_.geometry.size(); ++g)  // its correction comes from a gauge's level
     if (spec_.geometry[g].motion.absorbing)
       refuse(fmt::format("geometry[{}].motion.absorption", g), "an absorbing wave maker");
-  if (spec_.turbulence.model == TurbulenceModel::MixingLength)
-    refuse("turbulence.model", "the mixing-length model, whose wall distance looks at every wall particle,");
+  const bool walls_move = std::visit([](const auto& s) { return s.any_moving_wall(); }, scheme_);
+  if (spec_.turbulence.model == TurbulenceModel::MixingLength && walls_move)
+    refuse("turbulence.model", "the mixing-length model beside moving walls, whose wall distance looks at every wall particle at every step,");
 }
 
 // An output of the whole particle set: on one rank, the set itself; on several, every rank's

@@ -72,13 +72,7 @@ real Turbulence<D>::add_stress(const CellList<D>& cells, ParticleSet<D>& ps, con
   if (ke) production_.assign(n, real(0));
 
   if (!sps) {  // the mixing length's and k-epsilon's wall distance
-    if (!walls_built_ || walls_move) {
-      std::vector<Vec<D>> w;
-      for (std::size_t i = 0; i < n; ++i)
-        if (ps.kind[i] == kWall) w.push_back(ps.pos[i]);
-      walls_.build(std::move(w));
-      walls_built_ = true;
-    }
+    if (!walls_built_ || walls_move) set_walls(ps);
     y_.resize(n);
     // A wall particle lies dp/2 behind the wall's surface.
     Exec::for_each_index(n, parallel_min_particles, [&](std::size_t i) {
@@ -228,6 +222,15 @@ real Turbulence<D>::add_stress(const CellList<D>& cells, ParticleSet<D>& ps, con
     });
   });
   return Exec::reduce_max(n, parallel_min_particles, real(0), [&](std::size_t i) { return ps.eddy_viscosity[i]; });
+}
+
+template <int D>
+void Turbulence<D>::set_walls(const ParticleSet<D>& whole) const {
+  std::vector<Vec<D>> w;
+  for (std::size_t i = 0; i < whole.size(); ++i)
+    if (whole.kind[i] == kWall) w.push_back(whole.pos[i]);
+  walls_.build(std::move(w));
+  walls_built_ = true;
 }
 
 template <int D>

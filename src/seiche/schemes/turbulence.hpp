@@ -67,6 +67,11 @@ class Turbulence {
   real add_stress(const CellList<D>& cells, ParticleSet<D>& ps, const PairStage<D>& st, bool walls_move,
                   std::vector<NeighborBuffer<D>>& buffers) const;
 
+  // The walls whose distance the model reads, from a whole particle set (a distributed run
+  // calls it before each rank keeps its part, so that a rank finds walls beyond its halo too).
+  // Kept while the walls do not move (add_stress's walls_move).
+  void set_walls(const ParticleSet<D>& whole) const;
+
   // k-epsilon, after a step dt: k and eps advanced from the production of the step's last
   // evaluation and their diffusion among the fluid (walls: no flux), then the first layer beside
   // a wall set to the log layer's values for the friction velocity of Spalding's law.

@@ -143,6 +143,11 @@ class Wcsph {
   void set_halo_hook(HaloHook<D> h) { halo_ = std::move(h); }
   // A distributed run: which particles are halo copies (1) of other ranks' (the loads on wall
   // blocks count a rank's own particles only) and how the ranks' exact sums are added.
+  // The turbulence model's walls from the whole set (Turbulence::set_walls), before a distributed
+  // run keeps each rank's part.
+  void set_turbulence_walls(const ParticleSet<D>& whole) const {
+    if (turbulence_.on()) turbulence_.set_walls(whole);
+  }
   void set_distribution(const std::vector<std::uint8_t>* halo_flags, std::function<void(std::vector<ExactSum>&)> sum) {
     owner_ = halo_flags;
     sum_hook_ = std::move(sum);
