@@ -230,8 +230,11 @@ void Domain<D>::rebuild(ParticleSet<D>& ps, CellList<D>& cells, std::vector<std:
                         typename ParticleSet<D>::PermuteScratch& scratch, const std::vector<std::string_view>& skip) {
   ++rebuilds_;
   migrate(ps);
-  // A new cut when the heaviest rank carries 10 % more than the mean (looked at every 20 steps).
-  if (rebuilds_ % 20 == 0) {
+  // A new cut when the heaviest rank carries 10 % more than the mean, looked at every 20 steps;
+  // after a cut the next look waits twice as long (up to 1,280 steps) until a look finds the load
+  // even again, so that a set too small to cut within 10 % (a few hundred particles per rank) is
+  // not cut at every look.
+  if (rebuilds_ >= next_check_) {
     double w = 0;
     for (std::size_t i = 0; i < ps.size(); ++i) w += weight_of(ps.kind[i]);
     const double wmax = comm_.max(w), wsum = comm_.sum(w);
@@ -239,7 +242,11 @@ void Domain<D>::rebuild(ParticleSet<D>& ps, CellList<D>& cells, std::vector<std:
     if (imbalance_ > 1.1) {
       balance(ps, 0, 1);
       migrate(ps);
+      check_every_ = std::min<std::uint64_t>(2 * check_every_, 1280);
+    } else {
+      check_every_ = 20;
     }
+    next_check_ = rebuilds_ + check_every_;
   }
   owned_ = ps.size();
   build_halo(ps);

@@ -112,6 +112,7 @@ class Domain {
   std::uint64_t global_ = 0;
   bool fresh_ = false;
   std::uint64_t rebuilds_ = 0;
+  std::uint64_t next_check_ = 20, check_every_ = 20;  // the next look at the load (rebuild())
   double imbalance_ = 1;
 };
 
