@@ -67,9 +67,38 @@ if(SEICHE_MPI)
   endif()
 endif()
 
+# The device engine in CUDA (src/seiche/device/, docs/architecture.md): built when nvcc is found,
+# for Hopper (sm_90) with compute_90 PTX that later GPUs compile at load time. Single precision
+# with g++ only (the double and clang presets build the CPU engine alone).
+option(SEICHE_CUDA "Build the CUDA device engine when nvcc is found" ON)
+set(SEICHE_WITH_CUDA OFF)
+if(SEICHE_CUDA AND NOT SEICHE_DOUBLE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  include(CheckLanguage)
+  check_language(CUDA)
+  if(CMAKE_CUDA_COMPILER)
+    if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
+      set(CMAKE_CUDA_ARCHITECTURES 90)
+    endif()
+    set(CMAKE_CUDA_HOST_COMPILER ${CMAKE_CXX_COMPILER})
+    enable_language(CUDA)
+    # CMake 3.25 does not know nvcc's C++20 flag (CUDA 12 and later take it).
+    set(CMAKE_CUDA20_STANDARD_COMPILE_OPTION "-std=c++20")
+    set(CMAKE_CUDA20_EXTENSION_COMPILE_OPTION "-std=c++20")
+    find_package(CUDAToolkit REQUIRED)
+    set(SEICHE_WITH_CUDA ON)
+    if(SEICHE_CCACHE AND SEICHE_CCACHE_PROGRAM)
+      set(CMAKE_CUDA_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=1
+          ${SEICHE_CCACHE_PROGRAM})
+    endif()
+  else()
+    message(STATUS "nvcc not found: the CUDA device engine is not built")
+  endif()
+endif()
+
 # Warnings apply to our own targets only.
 add_library(seiche_warnings INTERFACE)
-target_compile_options(seiche_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion-null)
+target_compile_options(seiche_warnings INTERFACE "$<$<COMPILE_LANGUAGE:CXX>:-Wall;-Wextra;-Wpedantic;-Wshadow;-Wconversion-null>"
+  $<$<COMPILE_LANGUAGE:CUDA>:-Xcompiler=-Wall,-Wextra>)
 
 add_library(seiche_options INTERFACE)
 target_compile_definitions(seiche_options INTERFACE
@@ -80,7 +109,7 @@ target_compile_definitions(seiche_options INTERFACE
 # one of them a division) is otherwise kept as a branch, since evaluating the division in every
 # lane could raise an exception the scalar code would not; with AVX-512 the loop is masked, but
 # with AVX2 it stays scalar (docs/performance.md). The IEEE results of each operation are unchanged.
-target_compile_options(seiche_options INTERFACE -fno-math-errno -fno-trapping-math)
+target_compile_options(seiche_options INTERFACE "$<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno;-fno-trapping-math>")
 # The instruction set: the host's by default; the `portable` preset builds for baseline x86-64
 # (docs/performance.md, "Builds for other machines"). `seiche --version` names what was used.
 if(SEICHE_NATIVE)
@@ -89,7 +118,7 @@ else()
   set(SEICHE_ARCH "" CACHE STRING "-march of the build (native, x86-64, x86-64-v2, x86-64-v3, x86-64-v4)")
 endif()
 if(SEICHE_ARCH)
-  target_compile_options(seiche_options INTERFACE $<$<CONFIG:Release,RelWithDebInfo>:-march=${SEICHE_ARCH}>)
+  target_compile_options(seiche_options INTERFACE $<$<AND:$<CONFIG:Release,RelWithDebInfo>,$<COMPILE_LANGUAGE:CXX>>:-march=${SEICHE_ARCH}>)
 endif()
 # What those flags let the compiler use, as the rest of the build sees it (for isa.cpp).
 include(CheckCXXSourceCompiles)

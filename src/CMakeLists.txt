@@ -16,6 +16,7 @@ add_library(seiche_core
   seiche/boundaries/floating_body.cpp
   seiche/boundaries/body_contact.cpp
   seiche/integrators/integrator.cpp
+  seiche/device/device_wcsph.cpp
   seiche/geometry/shapes.cpp
   seiche/geometry/mesh.cpp
   seiche/geometry/heightmap.cpp
@@ -55,6 +56,20 @@ target_include_directories(seiche_core SYSTEM PRIVATE ${CSV_INCLUDE_DIR} ${BULLE
 target_link_libraries(seiche_core PRIVATE ${BULLET_COLLISION_LIBRARY} ${BULLET_MATH_LIBRARY})
 # The double-precision Bullet: its headers must see the same setting as its libraries.
 set_source_files_properties(seiche/boundaries/body_contact.cpp PROPERTIES COMPILE_DEFINITIONS BT_USE_DOUBLE_PRECISION)
+if(SEICHE_WITH_CUDA)
+  # The device engine's CUDA space, an object library of its own: it sees the project's headers
+  # and CUDA's, none of the system include folders the host sources name (an -isystem
+  # /usr/include breaks the standard library's include_next under nvcc).
+  add_library(seiche_cuda OBJECT seiche/device/device_wcsph_cuda.cu)
+  target_include_directories(seiche_cuda PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(seiche_cuda PRIVATE seiche_options seiche_warnings CUDA::cudart_static)
+  target_compile_options(seiche_cuda PRIVATE --expt-relaxed-constexpr)
+  target_sources(seiche_core PRIVATE $<TARGET_OBJECTS:seiche_cuda>)
+  target_compile_definitions(seiche_core PUBLIC SEICHE_HAVE_CUDA=1)
+  target_link_libraries(seiche_core PRIVATE CUDA::cudart_static)
+  # Where the CUDA runtime libraries that CMake adds to every link of a CUDA-holding library are.
+  target_link_directories(seiche_core PUBLIC ${CUDAToolkit_LIBRARY_DIR})
+endif()
 if(SEICHE_WITH_MPI)
   target_compile_definitions(seiche_core PUBLIC SEICHE_WITH_MPI=1)
   target_link_libraries(seiche_core PRIVATE MPI::MPI_CXX ${ZOLTAN_LIBRARY} ${HYPRE_LIBRARY})

@@ -54,6 +54,7 @@ seiche_test(unit_tests unit
 target_link_libraries(unit_tests PRIVATE seiche_validation)
 
 seiche_test(physics_tests physics
+  physics/device_engine_test.cpp
   physics/hydrostatic_test.cpp
   physics/dam_break_test.cpp
   physics/restart_test.cpp
@@ -86,6 +87,10 @@ target_link_libraries(physics_tests PRIVATE seiche_validation)
 
 # Its own executable: it takes the place of malloc for the whole process (to count allocations).
 seiche_test(allocation_tests physics physics/isph_allocation_test.cpp)
+
+# The CUDA device engine against the CPU engine (label `gpu`, DEVELOPERS.md): skipped, with
+# the reason, where no CUDA device is present. Built whatever the build: without CUDA it says so.
+seiche_test(gpu_tests gpu gpu/device_gpu_test.cpp)
 
 add_subdirectory(cli)
 add_subdirectory(validation)

@@ -68,6 +68,7 @@ BenchRow bench_one(const CaseSpec& c, const BenchOptions& o, int steps, int warm
   RunOptions ro;
   ro.log = nullptr;
   ro.threads = o.threads;
+  ro.device = o.device;
   ro.output_dir = (std::filesystem::temp_directory_path() / fmt::format("seiche_bench_{}_{}", ::getpid(), c.name)).string();
   Simulation<D> sim(c, ro);
   for (int i = 0; i < warmup; ++i) sim.step();
@@ -77,7 +78,7 @@ BenchRow bench_one(const CaseSpec& c, const BenchOptions& o, int steps, int warm
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = cpu_seconds();
   for (int i = 0; i < steps; ++i) {
-    particle_steps += sim.particles().size();
+    particle_steps += sim.particle_count();
     sim.step();
     sim.observe_now();
   }
@@ -121,6 +122,7 @@ std::vector<BenchRow> run_bench(const BenchOptions& o, std::FILE* out) {
   const char* places = std::getenv("OMP_PLACES");
   fmt::print(out, "Seiche {} benchmark, {} precision, built for {}, {} (OMP_PROC_BIND={}, OMP_PLACES={})\n", SEICHE_VERSION,
              precision_name, compiled_isa(), threads, bind ? bind : "(unset)", places ? places : "(unset)");
+  if (o.device == DeviceKind::Gpu) fmt::print(out, "Steps on the device engine: {}\n", device::cuda_summary());
   fmt::print(out, "{:<20} {:>3} {:>9} {:>6} {:>8} {:>8} {:>12} {:>7} {:>7} {:>6} {:>6} {:>6} {:>6} {:>6}\n", "case", "dim",
              "particles", "steps", "wall s", "cpu s", "p-steps/s", "B/part", "peakMB", "neigh", "pairs", "bound", "integ", "output");
   for (int dim : {3, 2}) {

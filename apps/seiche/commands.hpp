@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "seiche/core/timers.hpp"
+#include "seiche/device/device_wcsph.hpp"
 #include "seiche/io/case_spec.hpp"
 
 namespace seiche::app {
@@ -25,6 +26,7 @@ struct BenchOptions {
   std::vector<double> sizes;   // target particle counts; empty: the defaults
   std::string json;            // write the table as JSON here
   std::string source_dir;      // where cases/ is
+  DeviceKind device = DeviceKind::Cpu;  // where the steps run (--device)
 };
 
 struct BenchRow {

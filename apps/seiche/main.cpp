@@ -19,6 +19,7 @@
 #include "seiche/io/case_schema.hpp"
 #include "seiche/parallel/comm.hpp"
 #include "seiche/run/progress.hpp"
+#include "seiche/device/device_wcsph.hpp"
 #include "seiche/run/simulation.hpp"
 
 namespace {
@@ -134,11 +135,13 @@ int seiche_main(int argc, char** argv) {
     return 1;
   }
   CLI::App app{"Seiche: smoothed particle hydrodynamics for free-surface flows"};
-  app.set_version_flag("--version", std::string("seiche ") + SEICHE_VERSION + " (" + seiche::precision_name +
-                                        " precision, OpenMP, " +
-                                        (seiche::parallel::built_with_mpi() ? "MPI with Zoltan's RCB and hypre" : "no MPI") +
-                                        ", built for " + seiche::compiled_isa() +
-                                        "; this processor: " + seiche::cpu_isa() + ")");
+  // A function: what CUDA sees is asked only when --version is given.
+  app.set_version_flag("--version", std::function<std::string()>([] {
+                         return std::string("seiche ") + SEICHE_VERSION + " (" + seiche::precision_name + " precision, OpenMP, " +
+                                (seiche::parallel::built_with_mpi() ? "MPI with Zoltan's RCB and hypre" : "no MPI") +
+                                ", built for " + seiche::compiled_isa() + "; this processor: " + seiche::cpu_isa() + ")\n" +
+                                seiche::device::cuda_summary();
+                       }));
   app.require_subcommand(1);
 
   std::string case_file;
@@ -157,6 +160,9 @@ int seiche_main(int argc, char** argv) {
       ->check(kPositive);
   bool quiet = false;
   run->add_flag("-q,--quiet", quiet, "No progress output");
+  std::string run_device = "cpu", bench_device = "cpu";
+  run->add_option("--device", run_device, "Where the steps run: cpu (default) or gpu (a CUDA device; WCSPH, docs/user-guide.md)")
+      ->check(CLI::IsMember({"cpu", "gpu"}));
 
   std::string check_file;
   auto* check = app.add_subcommand("check", "Validate a case and show what it would run");
@@ -183,6 +189,7 @@ int seiche_main(int argc, char** argv) {
   bench->add_option("--repeat", bench_opt.repeat, "Runs per size; the median run is reported (default 1)")
       ->check(kPositive);
   bench->add_option("--cases", bench_opt.source_dir, "Directory holding cases/ (default: the source tree)");
+  bench->add_option("--device", bench_device, "Where the steps run: cpu (default) or gpu")->check(CLI::IsMember({"cpu", "gpu"}));
 
   std::string topic;
   auto* doc = app.add_subcommand("doc", "Print generated documentation");
@@ -222,6 +229,7 @@ int seiche_main(int argc, char** argv) {
       opt.terminal = ::isatty(STDOUT_FILENO) != 0;
       if (quiet || !seiche::parallel::Comm::world().root()) opt.log = nullptr;
       opt.max_memory_bytes = memory_bytes(max_memory_gb);
+      opt.device = run_device == "gpu" ? seiche::DeviceKind::Gpu : seiche::DeviceKind::Cpu;
       return run_command(case_file, opt);
     }
     if (seiche::parallel::Comm::world().distributed() && (*bench || *val || *doc))
@@ -240,6 +248,7 @@ int seiche_main(int argc, char** argv) {
         }
       }
       if (bench_opt.source_dir.empty()) bench_opt.source_dir = SEICHE_SOURCE_DIR;
+      bench_opt.device = bench_device == "gpu" ? seiche::DeviceKind::Gpu : seiche::DeviceKind::Cpu;
       seiche::app::run_bench(bench_opt, stdout);
       return 0;
     }

@@ -36,4 +36,13 @@ expect_error(["run", "CASE", "--restart", "-o", "DIR/fresh"], r"no checkpoint to
 # A bad command line exits 2 too, with the option and what it expected (docs/user-guide.md).
 expect_error(["run", "CASE", "--threads", "0"], r"^--threads: expected a thread count from 1 to [0-9]+ \(4 x the [0-9]+ cores here\), got .0.", VALID)
 expect_error(["run", "CASE", "--bogus"], r"not expected: --bogus", VALID)
+# The device engine: a device that does not exist, a case it does not run (before any GPU is
+# looked for), and no GPU here (skipped where `--version` names a device).
+expect_error(["run", "CASE", "--device", "tpu"], r"--device: tpu not in \{cpu,gpu\}", VALID)
+expect_error(["run", "CASE", "--device", "gpu"],
+             r"^CASE:\d+:\d+: error: key 'shifting.model': this case does not run on the device engine \(--device = gpu\): particle shifting runs on the CPU only",
+             VALID + '\n[shifting]\nmodel = "lind"\n')
+version = subprocess.run([seiche, "--version"], capture_output=True, text=True).stdout
+if "device 0 of" not in version:
+    expect_error(["run", "CASE", "--device", "gpu"], r"^error: key '--device': --device gpu: .*; run without --device to use the CPU engine", VALID)
 print("all bad-input checks passed")

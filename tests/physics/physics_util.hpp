@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -34,7 +35,12 @@ inline CaseSpec edited_case(const std::string& path, const std::vector<std::pair
   return read_case_text(text, path);
 }
 
-inline std::string source(const std::string& rel) { return std::string(SEICHE_SOURCE_DIR) + "/" + rel; }
+// A file of the source tree: the one the tests were built from, or $SEICHE_SOURCE_DIR's (a test
+// binary run on another machine, scripts/gpu-check.sh).
+inline std::string source(const std::string& rel) {
+  const char* env = std::getenv("SEICHE_SOURCE_DIR");
+  return std::string(env && *env ? env : SEICHE_SOURCE_DIR) + "/" + rel;
+}
 
 // A run for a test: no log, no files, this many threads.
 inline RunOptions quiet_options(int threads) {

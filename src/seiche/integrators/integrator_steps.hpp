@@ -7,6 +7,7 @@
 
 #include "seiche/core/execution.hpp"
 #include "seiche/integrators/integrator.hpp"
+#include "seiche/integrators/particle_update.hpp"
 #include "seiche/integrators/rates.hpp"
 
 namespace seiche::integrator_steps {
@@ -60,6 +61,12 @@ double step_symplectic(IntegratorState& st, const R& scheme, const CellList<D>& 
   real* res = ps.rho_res.empty() ? nullptr : ps.rho_res.data();
   Vec<D>* xres = ps.pos_res.empty() ? nullptr : ps.pos_res.data();
   Exec::for_each_index(n, parallel_min_particles, [&](std::size_t i) {
+    if (!res && !xres) {  // the plain update, as the device engine makes it
+      update::symplectic_predict<D>(scheme.integrates_density(ps, i), ps.is_fluid(i), h2, ps.rho[i], ps.rho_old[i],
+                                    ps.drho[i], ps.pos[i], ps.pos_old[i], ps.vel[i], ps.vel_old[i], ps.acc[i],
+                                    [&](real r) { return scheme.limit_density(ps, i, r); });
+      return;
+    }
     ps.rho_old[i] = ps.rho[i];
     if (scheme.integrates_density(ps, i))  // the prediction to n+1/2 keeps the residual as it is
       ps.rho[i] = scheme.limit_density(ps, i, res ? ps.rho[i] + (h2 * ps.drho[i] + res[i]) : ps.rho[i] + h2 * ps.drho[i]);
@@ -75,6 +82,12 @@ double step_symplectic(IntegratorState& st, const R& scheme, const CellList<D>& 
   scheme.move_walls(ps, t, t + 0.5 * dt);
   scheme.evaluate(cells, ps, t + 0.5 * dt);
   Exec::for_each_index(n, parallel_min_particles, [&](std::size_t i) {
+    if (!res && !xres) {
+      update::symplectic_correct<D>(scheme.integrates_density(ps, i), ps.is_fluid(i), h2, rdt, ps.rho[i], ps.rho_old[i],
+                                    ps.drho[i], ps.pos[i], ps.pos_old[i], ps.vel[i], ps.vel_old[i], ps.acc[i],
+                                    [&](real r) { return scheme.limit_density(ps, i, r); });
+      return;
+    }
     if (scheme.integrates_density(ps, i)) {
       const real eps = -ps.drho[i] / ps.rho[i] * rdt;
       // Compensated: rho^n plus its increment rho^n (-2 eps)/(2 + eps). Plain: the product as
@@ -146,6 +159,12 @@ double step_verlet(IntegratorState& st, const R& scheme, const CellList<D>& cell
   const bool comp = !ps.rho_res.empty();
   Vec<D>* xres = ps.pos_res.empty() ? nullptr : ps.pos_res.data();
   Exec::for_each_index(n, parallel_min_particles, [&](std::size_t i) {
+    if (!comp && !xres) {  // the plain update, as the device engine makes it
+      update::verlet<D>(scheme.integrates_density(ps, i), ps.is_fluid(i), euler, k, rdt, half_dt2, ps.rho[i], ps.rho_old[i],
+                        ps.drho[i], ps.pos[i], ps.vel[i], ps.vel_old[i], ps.acc[i],
+                        [&](real r) { return scheme.limit_density(ps, i, r); });
+      return;
+    }
     if (scheme.integrates_density(ps, i)) {
       // Two interleaved sequences (n-1 -> n+1), each with its residual; an Euler step restarts
       // both from rho^n.

@@ -314,11 +314,64 @@ Simulation<D>::Simulation(const CaseSpec& spec, const RunOptions& opt)
     rs_.integrator.rates_valid = true;
     check_time_step();
   }
+  setup_device();
   if (opt_.write_outputs && writer_) open_outputs();
 }
 
 template <int D>
 Simulation<D>::~Simulation() = default;
+
+template <int D>
+void Simulation<D>::setup_device() {
+  if (opt_.device == DeviceKind::Cpu) return;
+  const char* flag = "--device";
+  if (domain_)
+    throw InputError({"", flag, 0, 0}, "a run on several MPI ranks runs on the CPU engine only: run it without --device, or on one rank");
+  const Wcsph<D>* w = wcsph();
+  const device::Refusal r = device::device_refusal(spec_, w && w->any_moving_wall(), !bodies_.empty(), !open_.empty());
+  if (!r.key.empty())
+    throw InputError(spec_.place_of(r.key), fmt::format("this case does not run on the device engine ({} = {}): {}; run it "
+                                                        "without --device", flag, opt_.device == DeviceKind::Gpu ? "gpu" : "host-engine",
+                                                        r.reason));
+  try {
+    device_ = std::make_unique<device::DeviceWcsph<D>>(opt_.device == DeviceKind::Gpu ? device::Backend::Cuda : device::Backend::Host,
+                                                       *w, lo_, hi_);
+  } catch (const std::runtime_error& e) {
+    throw InputError({"", flag, 0, 0}, fmt::format("--device gpu: {}; run without --device to use the CPU engine", e.what()));
+  }
+  if (opt_.log && opt_.write_outputs)
+    fmt::print(opt_.log, "Device engine: {} ({})\n", device_->space(),
+               opt_.device == DeviceKind::Gpu ? device::cuda_summary() : "the device passes on the host's threads");
+}
+
+template <int D>
+double Simulation<D>::device_step() {
+  const auto t0 = Clock::now();
+  if (!device_live_) {
+    device_->upload(ps_);
+    device_live_ = true;
+  }
+  const std::uint64_t removed0 = device_->removed();
+  const double dt = device_->step(spec_.integrator, rs_.integrator, rs_.time);
+  rs_.time += dt;
+  rs_.removed += device_->removed() - removed0;
+  device_newer_ = true;
+  times_.integration += seconds_since(t0);
+  return dt;
+}
+
+template <int D>
+void Simulation<D>::sync_from_device() {
+  if (!device_ || !device_newer_) return;
+  const auto t0 = Clock::now();
+  device_->download(ps_);
+  device_newer_ = false;
+  // The host's cell list for the observers (probes read it), in its own order: the engine
+  // takes the set again before the next step.
+  sort_particles();
+  device_live_ = false;
+  times_.output += seconds_since(t0);
+}
 
 template <int D>
 double Simulation<D>::support() const {
@@ -660,6 +713,7 @@ double Simulation<D>::initial_time_step() {
 template <int D>
 double Simulation<D>::step() {
   if (domain_) return distributed_step();
+  if (device_) return device_step();
   const Wcsph<D>* wcsph = std::get_if<Wcsph<D>>(&scheme_);
   if (wcsph && spec_.filter_every > 0 && rs_.integrator.step > 0 &&
       rs_.integrator.step % static_cast<std::uint64_t>(spec_.filter_every) == 0)
@@ -1162,6 +1216,7 @@ void Simulation<D>::observe(Final final) {
   if (due[1]) rs_.next_probe = next_output_time(rs_.time, spec_.probe_interval, eps);
   if (due[2] && rs_.time >= rs_.next_checkpoint - eps)
     rs_.next_checkpoint = next_output_time(rs_.time, spec_.checkpoint_interval, eps);
+  if (due[0] || due[1] || due[2]) sync_from_device();
   std::vector<double> global;
   if (due[1]) global = global_series();
   if (due[0] && domain_ && spec_.frame_pieces) {  // each rank its piece: the frame is not gathered
@@ -1200,7 +1255,7 @@ RunSummary Simulation<D>::run() {
       stopped = true;
       break;
     }
-    const std::size_t n = domain_ ? domain_->global_count() : ps_.size();
+    const std::size_t n = domain_ ? domain_->global_count() : device_ ? device_->size() : ps_.size();
     // The last step ends at case.end_time, not up to a step past it. A pause at --end-time
     // stops at the first step at or past it instead, with the steps of an unpaused run, so that
     // its --restart continues exactly as if it had never stopped.
@@ -1212,10 +1267,12 @@ RunSummary Simulation<D>::run() {
     particle_steps += n;
     ++sum.steps;
     observe(Final::No);
-    progress.update(rs_.time, rs_.integrator.step, dt, particle_steps, domain_ ? domain_->global_count() : ps_.size());
+    progress.update(rs_.time, rs_.integrator.step, dt, particle_steps,
+                    domain_ ? domain_->global_count() : device_ ? device_->size() : ps_.size());
   }
   rs_.integrator.dt_max = spec_.dt_max;
   observe(stopped ? Final::Stopped : Final::End);
+  sync_from_device();
   progress.finish();
   if (domain_) {
     const parallel::DecompositionStats st = domain_->stats();

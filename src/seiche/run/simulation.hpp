@@ -13,6 +13,7 @@
 #include <variant>
 
 #include "seiche/core/timers.hpp"
+#include "seiche/device/device_wcsph.hpp"
 #include "seiche/io/case_spec.hpp"
 #include "seiche/io/checkpoint.hpp"
 #include "seiche/io/csv_series.hpp"
@@ -35,6 +36,7 @@ struct RunOptions {
   double end_time = 0;         // overrides case.end_time when > 0
   bool write_outputs = true;   // frames, probes and checkpoints (off for benchmarks)
   double max_memory_bytes = 0; // refuse a case estimated above this; 0: the machine's memory
+  DeviceKind device = DeviceKind::Cpu;
 };
 
 struct RunSummary {
@@ -65,7 +67,17 @@ class Simulation {
   // The observers a run calls after each step (frames, probes, checkpoints when due).
   void observe_now() { observe(Final::No); }
 
-  ParticleSet<D>& particles() { return ps_; }
+  // The particles (of a device run: copied back from the device first; a change made through
+  // this reference is taken to the device before the next step).
+  ParticleSet<D>& particles() {
+    sync_from_device();
+    device_live_ = false;
+    return ps_;
+  }
+  // How many particles the run holds now (without copying a device's state back).
+  std::size_t particle_count() const { return device_ ? device_->size() : ps_.size(); }
+  // The device engine's memory space ("cuda", "host"), or nullptr on the CPU engine.
+  const char* device_space() const { return device_ ? device_->space() : nullptr; }
   const CellList<D>& cells() const { return cells_; }
   // WCSPH and Riemann SPH; std::bad_variant_access for ISPH (see isph()).
   const Wcsph<D>& scheme() const { return std::get<Wcsph<D>>(scheme_); }  // WCSPH and Riemann SPH runs only
@@ -93,6 +105,9 @@ class Simulation {
 
  private:
   void sort_particles();
+  void setup_device();        // RunOptions::device: the refusals, and the engine
+  double device_step();       // step() of a device run
+  void sync_from_device();    // the device's state into ps_ when it is newer
   std::uint64_t remove_escaped();  // returns how many left the domain (one rank: added to the run's count)
   void setup_open_boundaries();
   void setup_bodies();  // the zones' buffers at the start, and the checks of their place
@@ -157,6 +172,10 @@ class Simulation {
   std::unique_ptr<IsphRanks<D>> isph_ranks_;  // ISPH's solve over the ranks (parallel/isph_ranks.hpp)
   bool writer_ = true;
   CellList<D> out_cells_;
+  // A device run: the engine; whether it holds ps_ as it is (else it is uploaded before the next
+  // step) and whether its state is newer than ps_ (downloaded before an output reads ps_).
+  std::unique_ptr<device::DeviceWcsph<D>> device_;
+  bool device_live_ = false, device_newer_ = false;
   std::vector<std::uint32_t> out_perm_;
 };
 

@@ -655,6 +655,11 @@ void Wcsph<D>::prepare(ParticleSet<D>& ps) const {
 }
 
 template <int D>
+RatesConstants Wcsph<D>::pair_constants(std::size_t material) const {
+  return rates_constants(s_, s_.materials[material]);
+}
+
+template <int D>
 bool Wcsph<D>::any_moving_wall() const {
   return any_moving(motions_);
 }

@@ -11,6 +11,7 @@
 #include "seiche/boundaries/motion.hpp"
 #include "seiche/boundaries/wall_adami.hpp"
 #include "seiche/core/timers.hpp"
+#include "seiche/integrators/particle_update.hpp"
 #include "seiche/kernels/kernel.hpp"
 #include "seiche/neighbors/cell_list.hpp"
 #include "seiche/particles/particle_set.hpp"
@@ -26,6 +27,7 @@
 #include "seiche/schemes/pair_stage.hpp"
 #include "seiche/schemes/surface_tension.hpp"
 #include "seiche/schemes/turbulence.hpp"
+#include "seiche/schemes/wcsph_pair.hpp"
 
 namespace seiche {
 
@@ -121,8 +123,7 @@ class Wcsph {
   // Density after an update: dynamic boundary particles stay at or above rho0 (Crespo et al. 2007,
   // as in DualSPHysics), so walls never pull the fluid.
   real limit_density(const ParticleSet<D>& ps, std::size_t i, real rho) const {
-    const real rho0 = s_.materials[ps.material[i]].rho0;
-    return (!ps.is_fluid(i) && rho < rho0) ? rho0 : rho;
+    return update::floor_density(ps.is_fluid(i), s_.materials[ps.material[i]].rho0, rho);
   }
 
   // From the largest sound speed and (laminar) viscosity of the materials, the largest eddy
@@ -134,6 +135,9 @@ class Wcsph {
   }
 
   bool any_moving_wall() const;
+
+  // The pair pass's constants for the particles of a material (what a device pass reads too).
+  RatesConstants pair_constants(std::size_t material) const;
 
   // Where the passes add their wall-clock time (nullptr: not timed).
   void set_timers(StageTimes* t) { times_ = t; }

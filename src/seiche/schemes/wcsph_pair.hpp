@@ -13,6 +13,7 @@
 #include "seiche/physics/density_diffusion.hpp"
 #include "seiche/physics/operators.hpp"
 #include "seiche/physics/pressure_gradient.hpp"
+#include "seiche/physics/time_step.hpp"
 #include "seiche/physics/viscous_pair.hpp"
 
 namespace seiche {
