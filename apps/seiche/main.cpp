@@ -161,7 +161,7 @@ int seiche_main(int argc, char** argv) {
   bool quiet = false;
   run->add_flag("-q,--quiet", quiet, "No progress output");
   std::string run_device = "cpu", bench_device = "cpu";
-  run->add_option("--device", run_device, "Where the steps run: cpu (default) or gpu (a CUDA device; WCSPH, docs/user-guide.md)")
+  run->add_option("--device", run_device, "Where the steps run: cpu (default) or gpu (a CUDA device; WCSPH and Riemann SPH, docs/user-guide.md)")
       ->check(CLI::IsMember({"cpu", "gpu"}));
 
   std::string check_file;

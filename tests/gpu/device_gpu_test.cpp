@@ -50,5 +50,24 @@ TEST_F(Gpu, NoSlipLaminar2d) {
   expect_close(compare_device<2>(c, DeviceKind::Gpu, 100), false);
 }
 
+TEST_F(Gpu, RiemannSphNoSlip2d) {
+  const CaseSpec c = edited_case(source("cases/dam_break_2d.toml"),
+                                 {{"dp = 0.005 ", "dp = 0.015 "},
+                                  {"kernel = \"wendland_c2\"", "kernel = \"wendland_c2\"\nscheme = \"riemann\""},
+                                  {"density_diffusion = \"fourtakas\"", "density_diffusion = \"none\""},
+                                  {"slip = \"free_slip\"", "slip = \"no_slip\""}});
+  expect_close(compare_device<2>(c, DeviceKind::Gpu, 100), false);
+}
+TEST_F(Gpu, RepulsiveWalls2d) {
+  const CaseSpec c = edited_case(source("cases/dam_break_2d.toml"), {{"dp = 0.005 ", "dp = 0.015 "}, {"model = \"adami\"", "model = \"repulsive\""}});
+  expect_close(compare_device<2>(c, DeviceKind::Gpu, 100), false);
+}
+TEST_F(Gpu, DynamicWallsLeapfrog2d) {
+  const CaseSpec c = edited_case(source("cases/dam_break_2d.toml"), {{"dp = 0.005 ", "dp = 0.015 "},
+                                                                     {"model = \"adami\"", "model = \"dynamic\""},
+                                                                     {"integrator = \"symplectic\"", "integrator = \"leapfrog\""}});
+  expect_close(compare_device<2>(c, DeviceKind::Gpu, 100), false);
+}
+
 }  // namespace
 }  // namespace seiche::test

@@ -62,6 +62,39 @@ TEST(DeviceEngine, NoSlipAdamiWallsWithLaminarViscosityMatchTheCpuEngine2d) {
   EXPECT_LT(d.p, 1e-3) << d;
 }
 
+// The other pair terms, walls and integrator the device runs, each against the CPU engine over
+// 100 steps of the 2-D dam break.
+void expect_hundred_steps_match(const CaseSpec& c) {
+  const DeviceDiff d = compare_device<2>(c, DeviceKind::HostEngine, 100);
+  EXPECT_EQ(d.cpu_particles, d.device_particles);
+  EXPECT_NEAR(d.time_device, d.time_cpu, 1e-4 * d.time_cpu) << d;
+  EXPECT_GT(d.umax, 0.1) << d;
+  EXPECT_LT(d.pos, 1e-4) << d;
+  EXPECT_LT(d.vel, 1e-3) << d;
+  EXPECT_LT(d.rho, 2e-5) << d;
+  EXPECT_LT(d.p, 1e-3) << d;
+}
+
+TEST(DeviceEngine, RiemannSphMatchesTheCpuEngine2d) {
+  expect_hundred_steps_match(dam_break_2d({{"kernel = \"wendland_c2\"", "kernel = \"wendland_c2\"\nscheme = \"riemann\""},
+                                           {"density_diffusion = \"fourtakas\"", "density_diffusion = \"none\""}}));
+}
+
+TEST(DeviceEngine, RiemannSphWithNoSlipWallsMatchesTheCpuEngine2d) {
+  expect_hundred_steps_match(dam_break_2d({{"kernel = \"wendland_c2\"", "kernel = \"wendland_c2\"\nscheme = \"riemann\""},
+                                           {"density_diffusion = \"fourtakas\"", "density_diffusion = \"none\""},
+                                           {"slip = \"free_slip\"", "slip = \"no_slip\""}}));
+}
+
+TEST(DeviceEngine, RepulsiveWallsMatchTheCpuEngine2d) {
+  expect_hundred_steps_match(dam_break_2d({{"model = \"adami\"", "model = \"repulsive\""}}));
+}
+
+TEST(DeviceEngine, DynamicWallsAndTheLeapfrogMatchTheCpuEngine2d) {
+  expect_hundred_steps_match(dam_break_2d({{"model = \"adami\"", "model = \"dynamic\""},
+                                           {"integrator = \"symplectic\"", "integrator = \"leapfrog\""}}));
+}
+
 TEST(DeviceEngine, HundredStepsOfTheDamBreakMatchTheCpuEngine3d) {  // three of them Euler steps
   const DeviceDiff d = compare_device<3>(dam_break_3d(), DeviceKind::HostEngine, 100);
   EXPECT_EQ(d.cpu_particles, d.device_particles);
@@ -146,12 +179,18 @@ TEST(DeviceEngine, CasesItDoesNotRunAreRefusedWithTheirKey) {
     }
     return std::string("accepted");
   };
-  const std::string riemann = refusal(dam_break_2d({{"kernel = \"wendland_c2\"", "kernel = \"wendland_c2\"\nscheme = \"riemann\""},
-                                                    {"density_diffusion = \"fourtakas\"", "density_diffusion = \"none\""}}));
-  EXPECT_NE(riemann.find("sph.scheme"), std::string::npos) << riemann;
-  EXPECT_NE(riemann.find("run on the CPU only"), std::string::npos) << riemann;
-  const std::string lf = refusal(dam_break_2d({{"integrator = \"symplectic\"", "integrator = \"leapfrog\""}}));
-  EXPECT_NE(lf.find("time.integrator"), std::string::npos) << lf;
+  CaseSpec isph = dam_break_2d();
+  isph.scheme = SchemeKind::Isph;
+  const device::Refusal ri = device::device_refusal(isph, false, false, false);
+  EXPECT_EQ(ri.key, "sph.scheme");
+  EXPECT_NE(ri.reason.find("runs on the CPU only"), std::string::npos) << ri.reason;
+  EXPECT_EQ(device::device_refusal(dam_break_2d(), false, true, false).key, "geometry");  // a floating body
+  EXPECT_EQ(device::device_refusal(dam_break_2d(), false, false, true).key, "open_boundary");
+  const std::string pm = refusal(dam_break_2d({{"kernel = \"wendland_c2\"", "kernel = \"wendland_c2\"\nscheme = \"riemann\"\nriemann_solver = \"parshikov_medin\""},
+                                                {"density_diffusion = \"fourtakas\"", "density_diffusion = \"none\""}}));
+  EXPECT_NE(pm.find("sph.riemann_solver"), std::string::npos) << pm;
+  const std::string sh = refusal(dam_break_2d({{"[output]", "[shifting]\nmodel = \"lind\"\n\n[output]"}}));
+  EXPECT_NE(sh.find("shifting.model"), std::string::npos) << sh;
   EXPECT_EQ(refusal(dam_break_2d()), "accepted");
 }
 

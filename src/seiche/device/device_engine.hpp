@@ -30,6 +30,8 @@
 #include "seiche/kernels/kernel.hpp"
 #include "seiche/physics/eos_tait.hpp"
 #include "seiche/physics/time_step.hpp"
+#include "seiche/boundaries/wall_repulsive.hpp"
+#include "seiche/schemes/riemann_pair.hpp"
 #include "seiche/schemes/wcsph_pair.hpp"
 
 namespace seiche::device {
@@ -44,9 +46,13 @@ struct EngineSettings {
   RatesConstants k{};   // the pair terms' constants (Wcsph::pair_constants)
   TaitEOS eos{};        // the one material's state equation
   Vec<D> gravity = Vec<D>::zero();
-  bool adami = false;   // Adami walls (else dynamic: walls take continuity)
-  bool ghost = false;   // Adami no-slip: the viscous term sees the walls' ghost velocity
-  bool laminar = false; // laminar viscosity (else artificial)
+  bool adami = false;      // Adami walls
+  bool repulsive = false;  // repulsive walls (boundaries/wall_repulsive.hpp); neither: dynamic walls take continuity
+  bool ghost = false;      // Adami no-slip: the viscous term sees the walls' ghost velocity
+  bool laminar = false;    // laminar viscosity (else artificial)
+  bool riemann = false;    // Riemann SPH's pair terms (Zhang's limited solver; schemes/riemann_pair.hpp)
+  RiemannConstants rk{};   // their constants (riemann_constants)
+  real repulsion_k_over_beta = 0;  // repulsive walls: K / beta
   Vec<D, double> lo{}, hi{};  // the domain: particles outside are removed
 };
 
@@ -229,50 +235,118 @@ struct AdamiFn {
   }
 };
 
-// The rates of fluid particles (every term of wcsph_pair) and of dynamic walls (continuity);
-// `vs` the largest advection term of the particle's pairs, `a2` |a|^2 of a fluid particle.
-template <int D, class K, bool Laminar, bool Ghost>
-struct RatesFn {
+// How walls enter the pair terms: plain (dynamic walls, free-slip Adami walls), through their
+// ghost velocity (no-slip Adami walls), or by their force alone (repulsive walls).
+enum class WallTerms { Plain, Ghost, Repulsive };
+
+// What the rates functors read and write.
+template <int D, class K>
+struct RatesArgs {
   K kn;
   Grid<D> g;
-  RatesConstants k;
   Vec<D> gravity;
-  real dbc;  // 1: walls take continuity (dynamic boundaries)
+  real dbc;           // 1: walls take continuity (dynamic boundaries)
+  real support;       // the kernel's support (repulsive walls)
+  real k_over_beta;   // repulsive walls: K / beta
   const std::uint32_t *start, *end;
+  const std::uint8_t* kind;
   const Vec<D>* pos;
   const Vec<D>* vel;
   const Vec<D>* uv;
-  const real *rho, *pr2, *mass, *fl;
+  const real *rho, *pr2, *p, *mass, *fl;
   Vec<D>* acc;
   real *drho, *vs, *a2;
+};
+
+// The push of repulsive wall particles on fluid particle a (added after the pair terms, as the
+// CPU engine's repulsive_wall_pass does).
+template <int D, class K>
+SEICHE_HD inline Vec<D> repulsive_push(const RatesArgs<D, K>& r, std::uint32_t a) {
+  Vec<D> f = Vec<D>::zero();
+  const real q_per_r = real(2) / r.support;
+  for_each_neighbor<D>(r.g, r.start, r.end, r.pos, a, r.support * r.support, [&](std::uint32_t b, const Vec<D>& dx, real r2) {
+    if (r.kind[b] == kWallKind && r2 > real(0))
+      f += repulsive_wall_acceleration<D>(dx, r2, r.k_over_beta, q_per_r, r.mass[a], r.mass[b]);
+  });
+  return f;
+}
+
+// The rates of fluid particles (every term of wcsph_pair) and of dynamic walls (continuity);
+// `vs` the largest advection term of the particle's pairs, `a2` |a|^2 of a fluid particle.
+template <int D, class K, bool Laminar, WallTerms Walls>
+struct RatesFn {
+  RatesArgs<D, K> r;
+  RatesConstants k;
   SEICHE_HD void operator()(std::size_t i) const {
+    constexpr bool Ghost = Walls == WallTerms::Ghost, Rep = Walls == WallTerms::Repulsive;
     const std::uint32_t a = static_cast<std::uint32_t>(i);
-    const bool fluid = fl[a] != real(0);
-    Vec<D> acc_a = fluid ? gravity : Vec<D>::zero();
+    const bool fluid = r.fl[a] != real(0);
+    Vec<D> acc_a = fluid ? r.gravity : Vec<D>::zero();
     real dr = 0, v = 0;
-    if (fluid || dbc != real(0)) {
+    if (fluid || r.dbc != real(0)) {
       const PairCoeffs pc{real(1), real(0), real(0), real(0)};
-      const Vec<D> ua = vel[a];
-      const real rho_a = rho[a], pr2_a = pr2[a], m_a = mass[a];
-      for_each_neighbor<D>(g, start, end, pos, a, k.support2, [&](std::uint32_t b, const Vec<D>& dx, real r2) {
-        const Vec<D> u_ab = ua - vel[b];
-        const Vec<D> uv_ab = Ghost ? ua - uv[b] : u_ab;
+      const Vec<D> ua = r.vel[a];
+      const real rho_a = r.rho[a], pr2_a = r.pr2[a], m_a = r.mass[a];
+      for_each_neighbor<D>(r.g, r.start, r.end, r.pos, a, k.support2, [&](std::uint32_t b, const Vec<D>& dx, real r2) {
+        const Vec<D> u_ab = ua - r.vel[b];
+        const Vec<D> uv_ab = Ghost ? ua - r.uv[b] : u_ab;
         const PairOut<D> o =
-            fluid ? wcsph_pair<D, K, Laminar, false, false, true, false, false>(kn, k, pc, gravity, dbc, dx, u_ab, uv_ab, -uv_ab,
-                                                                                 Vec<D>::zero(), r2, m_a, mass[b], fl[b], rho_a,
-                                                                                 rho[b], pr2_a, pr2[b])
-                  : wcsph_pair<D, K, Laminar, false, false, false, false, false>(kn, k, pc, gravity, dbc, dx, u_ab, uv_ab,
-                                                                                  -uv_ab, Vec<D>::zero(), r2, m_a, mass[b],
-                                                                                  fl[b], rho_a, rho[b], pr2_a, pr2[b]);
+            fluid ? wcsph_pair<D, K, Laminar, false, Rep, true, false, false>(r.kn, k, pc, r.gravity, r.dbc, dx, u_ab, uv_ab, -uv_ab,
+                                                                               Vec<D>::zero(), r2, m_a, r.mass[b], r.fl[b], rho_a,
+                                                                               r.rho[b], pr2_a, r.pr2[b])
+                  : wcsph_pair<D, K, Laminar, false, Rep, false, false, false>(r.kn, k, pc, r.gravity, r.dbc, dx, u_ab, uv_ab,
+                                                                                -uv_ab, Vec<D>::zero(), r2, m_a, r.mass[b],
+                                                                                r.fl[b], rho_a, r.rho[b], pr2_a, r.pr2[b]);
         dr += o.dr_a;
         acc_a += o.acc_a;
         v = smax(v, o.vs);
       });
+      if (Rep && fluid) acc_a += repulsive_push(r, a);
     }
-    acc[a] = acc_a;
-    drho[a] = dr;
-    vs[a] = v;
-    a2[a] = fluid ? norm2(acc_a) : real(0);
+    r.acc[a] = acc_a;
+    r.drho[a] = dr;
+    r.vs[a] = v;
+    r.a2[a] = fluid ? norm2(acc_a) : real(0);
+  }
+};
+
+// Riemann SPH (schemes/riemann_pair.hpp, Zhang's limited solver, one material): fluid particles
+// take riemann_pair's terms, dynamic walls the continuity of the fluid around them.
+template <int D, class K, bool Laminar, WallTerms Walls>
+struct RiemannRatesFn {
+  RatesArgs<D, K> r;
+  RiemannConstants k;
+  SEICHE_HD void operator()(std::size_t i) const {
+    constexpr bool Ghost = Walls == WallTerms::Ghost, Rep = Walls == WallTerms::Repulsive;
+    const std::uint32_t a = static_cast<std::uint32_t>(i);
+    const bool fluid = r.fl[a] != real(0);
+    Vec<D> sum = Vec<D>::zero();
+    real dr = 0, v = 0;
+    const Vec<D> ua = r.vel[a];
+    const real rho_a = r.rho[a], p_a = r.p[a];
+    if (fluid) {
+      const RiemannPairCoeffs pc{k.c0, k.c0, real(0), k.hydro, k.nu, k.nu, real(1)};
+      for_each_neighbor<D>(r.g, r.start, r.end, r.pos, a, k.support2, [&](std::uint32_t b, const Vec<D>& dx, real r2) {
+        const Vec<D> u_ab = ua - r.vel[b];
+        const Vec<D> uv_ab = Ghost ? ua - r.uv[b] : u_ab;
+        const RiemannPairOut<D> o = riemann_pair<D, K, RiemannSolverKind::ZhangLimited, Laminar, Rep, false>(
+            r.kn, k, pc, r.gravity, dx, u_ab, uv_ab, r2, r.mass[b], r.fl[b], rho_a, r.rho[b], p_a, r.p[b], real(0), real(0));
+        dr += o.dr;
+        v = smax(v, o.vs);
+        sum += o.acc;
+      });
+      sum += r.gravity;
+      if (Rep) sum += repulsive_push(r, a);
+    } else if (r.dbc != real(0)) {  // dynamic boundary (Crespo et al. 2007): continuity from the fluid
+      for_each_neighbor<D>(r.g, r.start, r.end, r.pos, a, k.support2, [&](std::uint32_t b, const Vec<D>& dx, real r2) {
+        const Vec<D> gW = dx * r.kn.F(std::sqrt(r2));
+        dr += r.fl[b] * pair_continuity<D, false>(r.mass[b], rho_a, r.rho[b], ua - r.vel[b], gW);
+      });
+    }
+    r.acc[a] = sum;
+    r.drho[a] = dr;
+    r.vs[a] = v;
+    r.a2[a] = fluid ? norm2(sum) : real(0);
   }
 };
 
@@ -328,6 +402,26 @@ struct VerletFn {
   }
 };
 
+template <int D>
+struct LeapfrogFirstFn {
+  UpdateView<D> v;
+  real h2, rdt;
+  SEICHE_HD void operator()(std::size_t i) const {
+    update::leapfrog_first<D>(v.integrates(i), v.fluid(i), h2, rdt, v.rho[i], v.rho_old[i], v.drho[i], v.pos[i], v.vel[i],
+                              v.vel_old[i], v.acc[i], DensityFloor{v.rho0, v.fluid(i)});
+  }
+};
+
+template <int D>
+struct LeapfrogSecondFn {
+  UpdateView<D> v;
+  real h2;
+  SEICHE_HD void operator()(std::size_t i) const {
+    update::leapfrog_second<D>(v.integrates(i), v.fluid(i), h2, v.rho[i], v.rho_old[i], v.drho[i], v.vel[i], v.vel_old[i],
+                               v.acc[i], DensityFloor{v.rho0, v.fluid(i)});
+  }
+};
+
 // ---- the engine ----
 
 // The particle state the host hands over and takes back (arrays of n; pos_old may be null).
@@ -363,6 +457,8 @@ class EngineBase {
   virtual void predict(real h2) = 0;
   virtual void correct(real h2, real rdt) = 0;
   virtual void verlet(bool euler, real k, real rdt, real half_dt2) = 0;
+  virtual void leapfrog_first(real h2, real rdt) = 0;
+  virtual void leapfrog_second(real h2) = 0;
   virtual const char* space() const = 0;
 };
 
@@ -457,16 +553,26 @@ class Engine final : public EngineBase<D> {
       if (s_.adami)
         S::for_each(n_, AdamiFn<D, K>{kn, g_, support2, s_.gravity, s_.eos, start_.data(), end_.data(), kind_.data(),
                                       pos_.data(), vel_.data(), fl_.data(), rho_.data(), p_.data(), pr2_.data(), uv});
-      auto rates = [&](auto lam, auto ghost) {
-        constexpr bool L = decltype(lam)::value, G = decltype(ghost)::value;
-        S::for_each(n_, RatesFn<D, K, L, G>{kn, g_, s_.k, s_.gravity, s_.adami ? real(0) : real(1), start_.data(), end_.data(),
-                                            pos_.data(), vel_.data(), G ? uv_.data() : vel_.data(), rho_.data(), pr2_.data(),
-                                            mass_.data(), fl_.data(), acc_.data(), drho_.data(), vs_.data(), a2_.data()});
+      const RatesArgs<D, K> args{kn,          g_,          s_.gravity,   dynamic() ? real(1) : real(0), s_.support,
+                                 s_.repulsion_k_over_beta, start_.data(), end_.data(), kind_.data(), pos_.data(),
+                                 vel_.data(), s_.ghost ? uv_.data() : vel_.data(), rho_.data(), pr2_.data(), p_.data(),
+                                 mass_.data(), fl_.data(), acc_.data(), drho_.data(), vs_.data(), a2_.data()};
+      auto rates = [&](auto lam, auto walls) {
+        constexpr bool L = decltype(lam)::value;
+        constexpr WallTerms W = decltype(walls)::value;
+        if (s_.riemann) S::for_each(n_, RiemannRatesFn<D, K, L, W>{args, s_.rk});
+        else S::for_each(n_, RatesFn<D, K, L, W>{args, s_.k});
       };
-      using T = std::true_type;
-      using F = std::false_type;
-      if (s_.laminar) s_.ghost ? rates(T{}, T{}) : rates(T{}, F{});
-      else s_.ghost ? rates(F{}, T{}) : rates(F{}, F{});
+      auto walls = [&](auto lam) {
+        using Plain = std::integral_constant<WallTerms, WallTerms::Plain>;
+        using Ghost = std::integral_constant<WallTerms, WallTerms::Ghost>;
+        using Rep = std::integral_constant<WallTerms, WallTerms::Repulsive>;
+        if (s_.ghost) rates(lam, Ghost{});
+        else if (s_.repulsive) rates(lam, Rep{});
+        else rates(lam, Plain{});
+      };
+      if (s_.laminar) walls(std::true_type{});
+      else walls(std::false_type{});
     });
     TimeStepLimits lim;
     lim.max_visc_speed = S::reduce_max(vs_.data(), n_);
@@ -479,10 +585,13 @@ class Engine final : public EngineBase<D> {
   void verlet(bool euler, real k, real rdt, real half_dt2) override {
     S::for_each(n_, VerletFn<D>{view(), euler, k, rdt, half_dt2});
   }
+  void leapfrog_first(real h2, real rdt) override { S::for_each(n_, LeapfrogFirstFn<D>{view(), h2, rdt}); }
+  void leapfrog_second(real h2) override { S::for_each(n_, LeapfrogSecondFn<D>{view(), h2}); }
 
  private:
+  bool dynamic() const { return !s_.adami && !s_.repulsive; }
   UpdateView<D> view() {
-    return UpdateView<D>{kind_.data(), !s_.adami, s_.eos.rho0, pos_.data(), pos_old_.data(), vel_.data(), vel_old_.data(),
+    return UpdateView<D>{kind_.data(), dynamic(), s_.eos.rho0, pos_.data(), pos_old_.data(), vel_.data(), vel_old_.data(),
                          acc_.data(), rho_.data(), rho_old_.data(), drho_.data()};
   }
 

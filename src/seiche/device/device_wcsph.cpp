@@ -8,13 +8,16 @@
 #include "seiche/device/host_space.hpp"
 #include "seiche/integrators/integrator_steps.hpp"
 #include "seiche/io/case_spec.hpp"
+#include "seiche/schemes/riemann_rates.hpp"
 #include "seiche/schemes/wcsph.hpp"
 
 namespace seiche::device {
 
 Refusal device_refusal(const CaseSpec& c, bool moving_walls, bool bodies, bool open) {
   auto no = [](std::string key, std::string what) { return Refusal{std::move(key), std::move(what)}; };
-  if (c.scheme != SchemeKind::Wcsph) return no("sph.scheme", "Riemann SPH and ISPH run on the CPU only (the device engine runs WCSPH)");
+  if (c.scheme == SchemeKind::Isph) return no("sph.scheme", "ISPH runs on the CPU only (the device engine runs WCSPH and Riemann SPH)");
+  if (c.scheme == SchemeKind::Riemann && c.riemann_solver != RiemannSolverKind::ZhangLimited)
+    return no("sph.riemann_solver", "Parshikov and Medin's solver runs on the CPU only; \"zhang_limited\" runs on the device");
   if (c.density != DensityKind::Continuity) return no("sph.density", "summation density runs on the CPU only");
   if (c.diffusion == DiffusionKind::Antuono)
     return no("sph.density_diffusion", "Antuono's diffusion (its density-gradient pass) runs on the CPU only; \"molteni\" and \"fourtakas\" run on the device");
@@ -23,10 +26,7 @@ Refusal device_refusal(const CaseSpec& c, bool moving_walls, bool bodies, bool o
   if (!c.surface_tension.empty()) return no("surface_tension", "surface tension runs on the CPU only");
   if (c.turbulence.model != TurbulenceModel::None) return no("turbulence.model", "turbulence models run on the CPU only");
   if (c.shifting != ShiftingModel::None) return no("shifting.model", "particle shifting runs on the CPU only");
-  if (c.integrator == IntegratorKind::Leapfrog)
-    return no("time.integrator", "the leapfrog runs on the CPU only; \"symplectic\" and \"verlet\" run on the device");
   if (c.compensated_sums) return no("time.compensated_sums", "compensated sums run on the CPU only");
-  if (c.walls == WallKind::Repulsive) return no("walls.model", "repulsive walls run on the CPU only; \"adami\" and \"dynamic\" run on the device");
   if (c.walls == WallKind::Adami && c.no_slip && c.ghost_velocity != GhostVelocity::Mean)
     return no("walls.ghost_velocity", "the extrapolated ghost velocity runs on the CPU only");
   if (c.guard_strength > 0) return no("walls.guard", "the wall guard runs on the CPU only");
@@ -57,8 +57,12 @@ DeviceWcsph<D>::DeviceWcsph(Backend b, const Wcsph<D>& scheme, const Vec<D, doub
   s.eos = w.materials[0].eos();
   s.gravity = w.gravity;
   s.adami = w.walls == WallKind::Adami;
+  s.repulsive = w.walls == WallKind::Repulsive;
   s.ghost = s.adami && w.no_slip;
   s.laminar = w.viscosity == ViscosityKind::Laminar;
+  s.riemann = w.pairs == PairModel::Riemann;
+  s.rk = riemann_constants(w);
+  s.repulsion_k_over_beta = w.repulsion_k / w.repulsion_beta;
   s.lo = lo;
   s.hi = hi;
   engine_ = b == Backend::Cuda ? make_cuda_engine<D>(s) : make_host_engine<D>(s);
@@ -105,8 +109,16 @@ double DeviceWcsph<D>::step(IntegratorKind kind, IntegratorState& st, double t) 
     engine_->predict(h2);
     engine_->evaluate();
     engine_->correct(h2, rdt);
-  } else {
-    throw std::logic_error("DeviceWcsph::step: the leapfrog runs on the CPU only");
+  } else {  // leapfrog: the rates at the present state are those of the last evaluation
+    if (!st.rates_valid) {
+      st.limits = engine_->evaluate();
+      st.rates_valid = true;
+    }
+    dt = integrator_steps::limited_dt(st, scheme_, st.limits);
+    const real h2 = static_cast<real>(0.5 * dt), rdt = static_cast<real>(dt);
+    engine_->leapfrog_first(h2, rdt);
+    st.limits = engine_->evaluate();
+    engine_->leapfrog_second(h2);
   }
   ++st.step;
   removed_ += engine_->sort();

@@ -1,5 +1,5 @@
 #pragma once
-// WCSPH on a device (`seiche run --device gpu`): the case's particles resident in the device
+// WCSPH and Riemann SPH on a device (`seiche run --device gpu`): the case's particles resident in the device
 // engine's buffers (device/device_engine.hpp) for the whole run, advanced step by step by the
 // same integrator arithmetic and time step as the CPU engine, copied back only when the run
 // writes a frame, probes or a checkpoint. Backend::Cuda runs the engine's passes as CUDA kernels

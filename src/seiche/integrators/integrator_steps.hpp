@@ -122,6 +122,12 @@ double step_leapfrog(IntegratorState& st, const R& scheme, const CellList<D>& ce
   real* res = ps.rho_res.empty() ? nullptr : ps.rho_res.data();
   Vec<D>* xres = ps.pos_res.empty() ? nullptr : ps.pos_res.data();
   Exec::for_each_index(n, parallel_min_particles, [&](std::size_t i) {
+    if (!res && !xres) {  // the plain update, as the device engine makes it
+      update::leapfrog_first<D>(scheme.integrates_density(ps, i), ps.is_fluid(i), h2, rdt, ps.rho[i], ps.rho_old[i], ps.drho[i],
+                                ps.pos[i], ps.vel[i], ps.vel_old[i], ps.acc[i],
+                                [&](real r) { return scheme.limit_density(ps, i, r); });
+      return;
+    }
     if (scheme.integrates_density(ps, i)) {
       ps.rho_old[i] = res ? add_compensated(ps.rho[i], h2 * ps.drho[i], res[i]) : ps.rho[i] + h2 * ps.drho[i];  // rho^{n+1/2}
       ps.rho[i] = scheme.limit_density(ps, i, res ? ps.rho_old[i] + (h2 * ps.drho[i] + res[i]) : ps.rho_old[i] + h2 * ps.drho[i]);
@@ -137,6 +143,11 @@ double step_leapfrog(IntegratorState& st, const R& scheme, const CellList<D>& ce
   scheme.move_walls(ps, t, t + dt);
   st.limits = scheme.evaluate(cells, ps, t + dt);
   Exec::for_each_index(n, parallel_min_particles, [&](std::size_t i) {
+    if (!res && !xres) {
+      update::leapfrog_second<D>(scheme.integrates_density(ps, i), ps.is_fluid(i), h2, ps.rho[i], ps.rho_old[i], ps.drho[i],
+                                 ps.vel[i], ps.vel_old[i], ps.acc[i], [&](real r) { return scheme.limit_density(ps, i, r); });
+      return;
+    }
     if (scheme.integrates_density(ps, i))
       ps.rho[i] = res ? update_density(scheme, ps, i, ps.rho_old[i], h2 * ps.drho[i], res + i)
                       : scheme.limit_density(ps, i, ps.rho_old[i] + h2 * ps.drho[i]);

@@ -60,4 +60,28 @@ SEICHE_HD inline void verlet(bool integrates, bool fluid, bool euler, real k, re
   vel_old = u_n;
 }
 
+// Leapfrog in kick-drift-kick form (integrator_steps.hpp, step_leapfrog): the first half,
+// u^{n+1/2} = u^n + dt/2 a^n, x^{n+1} = x^n + dt u^{n+1/2}, with u and rho predicted to n+1 for the
+// evaluation there (rho_old and vel_old hold the half-step values) ...
+template <int D, class Limit>
+SEICHE_HD inline void leapfrog_first(bool integrates, bool fluid, real h2, real rdt, real& rho, real& rho_old, real drho,
+                                     Vec<D>& pos, Vec<D>& vel, Vec<D>& vel_old, const Vec<D>& acc, const Limit& limit) {
+  if (integrates) {
+    rho_old = rho + h2 * drho;  // rho^{n+1/2}
+    rho = limit(rho_old + h2 * drho);
+  }
+  if (!fluid) return;
+  vel_old = vel + acc * h2;  // u^{n+1/2}
+  pos += vel_old * rdt;
+  vel = vel_old + acc * h2;  // predicted u^{n+1}
+}
+
+// ... and the second, from the rates at n+1.
+template <int D, class Limit>
+SEICHE_HD inline void leapfrog_second(bool integrates, bool fluid, real h2, real& rho, real rho_old, real drho, Vec<D>& vel,
+                                      const Vec<D>& vel_old, const Vec<D>& acc, const Limit& limit) {
+  if (integrates) rho = limit(rho_old + h2 * drho);
+  if (fluid) vel = vel_old + acc * h2;
+}
+
 }  // namespace seiche::update

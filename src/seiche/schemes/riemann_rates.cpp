@@ -168,10 +168,7 @@ real pass(const CellList<D>& cells, ParticleSet<D>& ps, const PairStage<D>& st, 
 }  // namespace
 
 template <int D>
-real riemann_rates_pass(const CellList<D>& cells, ParticleSet<D>& ps, const PairStage<D>& st,
-                        const WcsphSettings<D>& s, std::vector<NeighborBuffer<D>>& buffers,
-                        typename Wcsph<D>::PairCounts& counts) {
-  const bool adami = s.walls == WallKind::Adami;
+RiemannConstants riemann_constants(const WcsphSettings<D>& s) {
   RiemannConstants k;
   k.h = s.h;
   k.eta2 = s.eta2();
@@ -181,8 +178,17 @@ real riemann_rates_pass(const CellList<D>& cells, ParticleSet<D>& ps, const Pair
   k.alpha = s.viscosity == ViscosityKind::Artificial ? s.materials[0].alpha : real(0);
   k.nu = s.materials[0].nu * s.laminar_scale;
   k.wall_visc = s.no_slip ? real(1) : real(0);
-  k.mirror = adami ? real(1) : real(0);
+  k.mirror = s.walls == WallKind::Adami ? real(1) : real(0);
   k.hydro = s.riemann_hydrostatic_correction ? s.materials[0].rho0 : real(0);
+  return k;
+}
+
+template <int D>
+real riemann_rates_pass(const CellList<D>& cells, ParticleSet<D>& ps, const PairStage<D>& st,
+                        const WcsphSettings<D>& s, std::vector<NeighborBuffer<D>>& buffers,
+                        typename Wcsph<D>::PairCounts& counts) {
+  const bool adami = s.walls == WallKind::Adami;
+  const RiemannConstants k = riemann_constants(s);
   const bool laminar = s.viscosity == ViscosityKind::Laminar;
   const bool ghost = adami && s.no_slip;
   const bool multi = s.multi_material();
@@ -239,6 +245,8 @@ real riemann_rates_pass(const CellList<D>& cells, ParticleSet<D>& ps, const Pair
   });
 }
 
+template RiemannConstants riemann_constants<2>(const WcsphSettings<2>&);
+template RiemannConstants riemann_constants<3>(const WcsphSettings<3>&);
 template real riemann_rates_pass<2>(const CellList<2>&, ParticleSet<2>&, const PairStage<2>&, const WcsphSettings<2>&,
                                     std::vector<NeighborBuffer<2>>&, Wcsph<2>::PairCounts&);
 template real riemann_rates_pass<3>(const CellList<3>&, ParticleSet<3>&, const PairStage<3>&, const WcsphSettings<3>&,

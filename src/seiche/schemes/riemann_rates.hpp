@@ -15,9 +15,14 @@
 #include "seiche/neighbors/neighbor_buffer.hpp"
 #include "seiche/particles/particle_set.hpp"
 #include "seiche/schemes/pair_stage.hpp"
+#include "seiche/schemes/riemann_pair.hpp"
 #include "seiche/schemes/wcsph.hpp"
 
 namespace seiche {
+
+// The pair pass's constants of material 0 (what a device pass reads too).
+template <int D>
+RiemannConstants riemann_constants(const WcsphSettings<D>& s);
 
 // Writes ps.acc and ps.drho of fluid particles (and d rho/dt of dynamic boundary particles);
 // returns max_a max_b |h u_ab.r_ab/(r^2+eta^2)| for the time step.
