@@ -135,6 +135,86 @@ void add_bed(Impl& m, const HeightMap& H, double depth) {
   add_triangles(m, p, t);
 }
 
+// A hollow disc, sphere or cylinder as triangles on its surface (a circle's segments as strips
+// along z in 2-D; a sphere's rings; a cylinder's side and its closed ends), the corners on the
+// surface and enough of them that a chord lies within dp/100 of it. A cylinder with an open end
+// has the shell's other face too (radius R -+ its layers), that a body may meet inside or out;
+// the rim of an open end is left out.
+template <int D, class Impl>
+void add_round_shell(Impl& m, const GeometryBlock& g, double dp, double depth) {
+  const double pi = std::numbers::pi, R = g.radius;
+  const int n = std::clamp(static_cast<int>(std::ceil(pi / std::acos(std::max(1 - dp / (100 * R), -1.0)))), 16, 2048);
+  std::vector<std::array<double, 3>> p;
+  std::vector<std::array<std::size_t, 3>> t;
+  auto quad = [&](std::size_t a, std::size_t b, std::size_t c, std::size_t d) {
+    t.push_back({a, b, c});
+    t.push_back({a, c, d});
+  };
+  if constexpr (D == 2) {
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * pi * i / n, x = g.center[0] + R * std::cos(a), y = g.center[1] + R * std::sin(a);
+      p.push_back({x, y, -depth});
+      p.push_back({x, y, depth});
+    }
+    for (int i = 0; i < n; ++i) {
+      const auto a = static_cast<std::size_t>(2 * i), b = static_cast<std::size_t>(2 * ((i + 1) % n));
+      quad(a, b, b + 1, a + 1);
+    }
+  } else if (g.shape == ShapeKind::Sphere) {
+    const int rings = std::max(8, n / 2);
+    for (int j = 0; j <= rings; ++j) {  // from the south pole to the north, n corners a ring (one at the poles)
+      const double th = pi * j / rings;
+      for (int i = 0; i < (j == 0 || j == rings ? 1 : n); ++i) {
+        const double ph = 2 * pi * i / n;
+        p.push_back({g.center[0] - R * std::sin(th) * std::cos(ph), g.center[1] - R * std::sin(th) * std::sin(ph),
+                     g.center[2] - R * std::cos(th)});
+      }
+    }
+    auto at = [&](int j, int i) -> std::size_t {  // ring j's corner i
+      if (j == 0) return 0;
+      if (j == rings) return p.size() - 1;
+      return static_cast<std::size_t>(1 + (j - 1) * n + (i % n));
+    };
+    for (int i = 0; i < n; ++i) {
+      t.push_back({at(0, 0), at(1, i + 1), at(1, i)});
+      t.push_back({at(rings, 0), at(rings - 1, i), at(rings - 1, i + 1)});
+      for (int j = 1; j + 1 < rings; ++j) quad(at(j, i), at(j, i + 1), at(j + 1, i + 1), at(j + 1, i));
+    }
+  } else {  // a cylinder from start to end
+    const btVector3 s = bt(g.start), e = bt(g.end), axis = (e - s).normalized();
+    btVector3 u = axis.cross(std::fabs(axis[0]) < 0.9 ? btVector3(1, 0, 0) : btVector3(0, 1, 0)).normalized();
+    const btVector3 v = axis.cross(u);
+    auto open = [&](const char* face) { return std::find(g.open.begin(), g.open.end(), face) != g.open.end(); };
+    const bool start_open = open("start"), end_open = open("end");
+    std::vector<double> radii = {R};
+    if (start_open || end_open) radii.push_back(g.side == Side::Outside ? R + g.layers * dp : R - g.layers * dp);
+    for (const double r : radii) {
+      if (!(r > 0)) continue;
+      const std::size_t base = p.size();
+      for (int i = 0; i < n; ++i) {
+        const double a = 2 * pi * i / n;
+        const btVector3 off = r * (std::cos(a) * u + std::sin(a) * v), x0 = s + off, x1 = e + off;
+        p.push_back({x0[0], x0[1], x0[2]});
+        p.push_back({x1[0], x1[1], x1[2]});
+      }
+      for (int i = 0; i < n; ++i) {
+        const std::size_t a = base + static_cast<std::size_t>(2 * i), b = base + static_cast<std::size_t>(2 * ((i + 1) % n));
+        quad(a, b, b + 1, a + 1);
+      }
+      if (r != R) continue;
+      for (int end = 0; end < 2; ++end) {  // the closed ends: a fan about the axis' point
+        if (end == 0 ? start_open : end_open) continue;
+        const btVector3 c = end == 0 ? s : e;
+        const std::size_t hub = p.size();
+        p.push_back({c[0], c[1], c[2]});
+        for (int i = 0; i < n; ++i)
+          t.push_back({hub, base + static_cast<std::size_t>(2 * i + end), base + static_cast<std::size_t>(2 * ((i + 1) % n) + end)});
+      }
+    }
+  }
+  add_triangles(m, p, t);
+}
+
 // A box from lo to hi (2-D: deep along z) as a static object.
 template <class Impl>
 void add_box(Impl& m, const double lo[3], const double hi[3], int dim, double depth) {
@@ -189,7 +269,9 @@ void BodyContact<D>::setup(const ContactSpec& spec, const std::vector<BodyState>
     hulls.push_back(hull);
   }
   const bool triangles = std::any_of(walls.begin(), walls.end(), [](const GeometryBlock* g) {
-    return g->shape == ShapeKind::Mesh || g->shape == ShapeKind::HeightMap;
+    const bool round = g->shape == ShapeKind::Sphere || g->shape == ShapeKind::Cylinder;
+    return g->shape == ShapeKind::Mesh || g->shape == ShapeKind::HeightMap ||
+           (round && g->fill == Fill::Hollow && (g->side == Side::Outside || !g->open.empty()));
   });
   for (std::size_t k = 0; triangles && k < bodies.size(); ++k) {
     // The hull's corners, each grown by dp/2 along 26 directions (those of a cube's faces, edges and
@@ -255,13 +337,11 @@ void BodyContact<D>::setup(const ContactSpec& spec, const std::vector<BodyState>
       continue;
     }
     // A round shape. Hollow with its layers inside its surface and no face open, it is the solid
-    // shape to a body outside it; a round container (layers outside, the body within) is not taken.
-    if (hollow && (g->side == Side::Outside || !g->open.empty()))
-      throw std::invalid_argument(fmt::format(
-          "{}: contact takes wall blocks that are boxes (solid or hollow), meshes, beds, and discs, spheres and cylinders "
-          "that are solid or hollow with their layers inside (side = \"inside\", no face open); this block is a hollow {} {}",
-          g->key, g->shape == ShapeKind::Cylinder ? "cylinder" : D == 2 ? "disc" : "sphere",
-          g->side == Side::Outside ? "with its layers outside its surface (a container)" : "with an open face"));
+    // shape to a body outside it; else (a container, a pipe) the triangles of its surfaces.
+    if (hollow && (g->side == Side::Outside || !g->open.empty())) {
+      add_round_shell<D>(m, *g, dp, depth);
+      continue;
+    }
     btTransform at;
     at.setIdentity();
     if (g->shape == ShapeKind::Sphere) {

@@ -4,7 +4,7 @@
 // the convex hull of its particles grown by dp/2 (its written surface; a concave body is taken as
 // its hull), a wall block its own shape (a box, the slabs of a hollow box, a disc, a sphere, a
 // cylinder; a mesh's or a bed's surface as a triangle mesh, a 2-D bed's profile as strips along
-// z; against those a body is its faceted twin, the hull grown by dp/2 with sharp edges, whose
+// z, a round container's or a pipe's surfaces too; against those a body is its faceted twin, the hull grown by dp/2 with sharp edges, whose
 // faces Bullet clips against each triangle); Bullet's broadphase and its GJK/EPA (or that
 // clipping) give each contact's point, normal and depth. A wall block with prescribed motion is
 // carried by its motion to where its particles are at each evaluation, and the contact's dashpot
@@ -44,9 +44,8 @@ class BodyContact {
 
   // The shapes: each body's hull from its particles in ps (its frame the world's at the start),
   // each wall block's (walls[k] a wall block that does not float, as written at t = 0; one with
-  // prescribed motion, its `motion`, moves with it). Throws std::invalid_argument for a wall
-  // block whose shape takes no contact: a round container (a hollow disc, sphere or cylinder
-  // with its layers outside its surface) or a hollow cylinder with an open face.
+  // prescribed motion, its `motion`, moves with it). Throws std::invalid_argument, naming the
+  // block, for a mesh block in 2-D (the case reader takes meshes in 3-D only).
   void setup(const ContactSpec& spec, const std::vector<BodyState>& bodies, const ParticleSet<D>& ps,
              const std::vector<const GeometryBlock*>& walls, double dp);
   // Adds the contact forces on each body and their moments about its centre to F and T, at the
