@@ -136,7 +136,8 @@ GeometryBlock bed(std::vector<double> xs, std::vector<double> zs) {
 }
 
 struct Drop {
-  double lowest_v = 0, rebound = 0;  // the fastest fall, the speed leaving the floor the first time
+  double landing = 0;  // the speed at the last step before the first contact (the dashpot acts from the first)
+  double rebound = 0;  // the speed leaving the floor the first time
 };
 
 // Drops body 0 for `steps` steps of dt, recording its vertical velocity.
@@ -144,12 +145,16 @@ template <int D>
 Drop drop(FloatingBodies<D>& fb, ParticleSet<D>& ps, double dt, int steps) {
   Drop r;
   bool landed = false;
+  double before = 0;
   for (int n = 0; n < steps; ++n) {
     step(fb, ps, dt);
     const double v = fb.body(0).v[D - 1];
-    if (!landed && fb.contacts() > 0) landed = true;
-    if (landed && r.rebound == 0) r.lowest_v = std::min(r.lowest_v, v);
+    if (!landed && fb.contacts() > 0) {
+      landed = true;
+      r.landing = -before;
+    }
     if (landed && fb.contacts() == 0 && r.rebound == 0) r.rebound = v;  // the first moment it leaves the floor
+    before = v;
   }
   return r;
 }
@@ -206,7 +211,7 @@ TEST(BodyContact, DroppedBoxBouncesAndRestsOnAMeshFloor) {
   FloatingBodies<3> fb = bodies_with_contact<3>(ps, 1, M, dp, g, contact(k, e, 0.3), {&floor});
   const double impact = std::sqrt(2 * g * 0.05);
   const Drop r = drop(fb, ps, 5e-5, 30000);  // 1.5 s, 200 steps a contact period
-  EXPECT_NEAR(-r.lowest_v, impact, 0.01 * impact) << "it lands at sqrt(2 g h)";
+  EXPECT_NEAR(r.landing, impact, 0.01 * impact) << "it lands at sqrt(2 g h)";
   EXPECT_NEAR(r.rebound / impact, e, 0.1 * e) << "and leaves at e times that";
   const BodyState& b = fb.body(0);
   EXPECT_LT(std::fabs(b.v[2]), 1e-3) << "at rest after 1.5 s";
@@ -229,7 +234,7 @@ TEST(BodyContact, DroppedBoxBouncesAndRestsOnABed) {
   FloatingBodies<2> fb = bodies_with_contact<2>(ps, 1, M, dp, g, contact(k, e, 0.3), {&floor});
   const double impact = std::sqrt(2 * g * 0.05);
   const Drop r = drop(fb, ps, 5e-5, 24000);  // 1.2 s, 200 steps a contact period
-  EXPECT_NEAR(-r.lowest_v, impact, 0.01 * impact) << "it lands at sqrt(2 g h)";
+  EXPECT_NEAR(r.landing, impact, 0.01 * impact) << "it lands at sqrt(2 g h)";
   EXPECT_NEAR(r.rebound / impact, e, 0.1 * e) << "and leaves at e times that";
   const BodyState& b = fb.body(0);
   EXPECT_LT(std::fabs(b.v[1]), 1e-3) << "at rest after 1.2 s";
@@ -383,7 +388,7 @@ TEST(BodyContact, RoundContainerHoldsADroppedBox) {
   const double yc = -std::sqrt((R - 0.5 * dp) * (R - 0.5 * dp) - 0.045 * 0.045) + 0.045;
   const double impact = std::sqrt(2 * g * (-0.25 - yc));
   const Drop r = drop(fb, ps, 5e-5, 30000);  // 1.5 s, 200 steps a contact period
-  EXPECT_NEAR(-r.lowest_v, impact, 0.01 * impact) << "it lands at sqrt(2 g h)";
+  EXPECT_NEAR(r.landing, impact, 0.01 * impact) << "it lands at sqrt(2 g h)";
   EXPECT_NEAR(r.rebound / impact, e, 0.1 * e) << "and leaves at e times that";
   const BodyState& b = fb.body(0);
   EXPECT_LT(std::fabs(b.v[1]), 1e-3) << "at rest after 1.5 s";
@@ -396,11 +401,10 @@ TEST(BodyContact, PipeHoldsADroppedBox) {
   // The ring's drop in 3-D: a box 0.1 m on a side, 1 kg, dropped from rest at its centre's height
   // -0.1 m into a pipe along x of radius R = 0.3 m, open at both ends (a hollow cylinder, its
   // layers outside): its rounded lower edges meet the pipe when its centre is at
-  // zc = -sqrt((R - dp/2)^2 - 0.045^2) + 0.045; it lands at sqrt(2 g (-0.1 - zc)) and rests with
-  // its centre near zc. Measured: the landing speed 1.2 % low and the rest 0.12 dp high, hence
-  // 2 % and 0.2 dp (the cause is not established: the facets' chords lie at most dp/100 inside
-  // the circle, a tenth of it; the 2-D ring keeps within 1 % and 0.1 dp). A hollow sphere (a
-  // tank) is taken too.
+  // zc = -sqrt((R - dp/2)^2 - 0.045^2) + 0.045; it lands at sqrt(2 g (-0.1 - zc)) (1 %) and rests
+  // with its centre near zc. Measured at rest: 0.12 dp high, hence 0.2 dp (the cause is not
+  // established: the facets' chords lie at most dp/100 inside the circle, a tenth of it; the 2-D
+  // ring keeps within 0.1 dp). A hollow sphere (a tank) is taken too.
   const double dp = 0.01, M = 1, g = 9.81, k = 1e5, e = 0.5, R = 0.3;
   auto ps = boxes<3>({{-0.05, -0.05, -0.15}}, 10, 10, 10, dp);
   GeometryBlock pipe;
@@ -421,7 +425,7 @@ TEST(BodyContact, PipeHoldsADroppedBox) {
   const double zc = -std::sqrt((R - 0.5 * dp) * (R - 0.5 * dp) - 0.045 * 0.045) + 0.045;
   const double impact = std::sqrt(2 * g * (-0.1 - zc));
   const Drop r = drop(fb, ps, 5e-5, 20000);  // 1 s
-  EXPECT_NEAR(-r.lowest_v, impact, 0.02 * impact) << "it lands at sqrt(2 g h)";
+  EXPECT_NEAR(r.landing, impact, 0.01 * impact) << "it lands at sqrt(2 g h)";
   const BodyState& b = fb.body(0);
   EXPECT_LT(std::fabs(b.v[2]), 1e-3) << "at rest after 1 s";
   EXPECT_GT(fb.contacts(), 1u) << "on both lower edges";
