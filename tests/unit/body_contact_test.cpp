@@ -1,13 +1,13 @@
-// Contact between floating bodies and with walls (boundaries/body_contact.hpp, Bullet's
-// collision detection with a spring-dashpot and Coulomb's friction), without fluid: a box dropped
-// on a floor bounces with the restitution asked and comes to rest on several contact points, sunk
-// by less than its weight over one point's stiffness, on a box block, on a mesh read from an STL
-// file and on a bed from heights; a box slides down a sloped bed at g (sin a - mu cos a); a box
-// sliding on the floor stops after v0^2 / (2 mu g); a floor moving at U (a moving block, or a
-// sliding belt) drags a box resting on it up to U, slipping U^2 / (2 mu g) meanwhile; a piston
-// moving at U sends a box off at (1 + e) U; two bodies meeting head-on keep their momentum and
-// part with the restitution asked; a box dropped into a round container (its surface as triangles)
-// lands, bounces and rests on its lower corners; every shape a case writes is taken.
+// Contact between floating bodies and with walls (boundaries/body_contact.hpp, Bullet's collision
+// detection with a spring-dashpot and Coulomb's friction), without fluid: a box dropped on a floor
+// bounces with the restitution asked and comes to rest on several contact points, sunk by less than
+// its weight over one point's stiffness, on a box block, on a mesh read from an STL file and on a
+// bed from heights; a box slides down a sloped bed at g (sin a - mu cos a); a box sliding on the
+// floor stops after v0^2 / (2 mu g); a floor moving at U (a moving block, or a sliding belt) drags
+// a box resting on it up to U, slipping U^2 / (2 mu g) meanwhile; a piston moving at U sends a box
+// off at (1 + e) U, a turning flap at (1 + e) Omega r; two bodies meeting head-on keep their
+// momentum and part with the restitution asked; a box dropped into a round container (its surface
+// as triangles) lands, bounces and rests on its lower corners; every shape a case writes is taken.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -365,6 +365,38 @@ TEST(BodyContact, MovingPistonPushesABox) {
   EXPECT_EQ(fb.contacts(), 0u) << "ahead of the piston again";
   EXPECT_NEAR(fb.body(0).v[0] / U - 1, e, 0.1 * e) << "v = (1 + e) U";
   EXPECT_NEAR(fb.body(0).v[1], 0.0, 1e-9);
+}
+
+TEST(BodyContact, TurningFlapFlicksABox) {
+  // A 2-D box (rotation held, no gravity, no friction) 5 mm above a flap that turns about the
+  // origin (theta = sin(0.5 t) rad: Omega = 0.5 cos(0.5 t) rad/s, 0.4999 rad/s when it strikes).
+  // The flap's top face, y = x tan theta, meets the box's lower right corner first (its rounded
+  // corner at r = 0.595 m), moving at Omega r along the flap's normal: the box leaves along that
+  // normal at (1 + e) Omega r, as off a wall of unbounded mass: e within 15 % (measured 10 % high:
+  // the force never pulls, so the dashpot's last pull is lost and a rebound off a wall comes out
+  // above e, as the piston's 9 %; a corner's two points and the flap's turning add to it).
+  const double dp = 0.01, M = 1, k = 1e5, e = 0.5, dt = 2e-5;
+  auto ps = boxes<2>({{0.5, 0.005, 0.0}}, 10, 10, 1, dp);
+  GeometryBlock flap;
+  flap.kind = BlockKind::Wall;
+  flap.key = "geometry[0]";
+  flap.min[0] = 0, flap.max[0] = 1;
+  flap.min[1] = -0.05, flap.max[1] = 0;
+  flap.motion.kind = MotionKind::Rotation;
+  flap.motion.angle = 1;
+  flap.motion.frequency = 0.5 / (2 * std::numbers::pi);
+  FloatingBodies<2> fb = bodies_with_contact<2>(ps, 1, M, dp, 0.0, contact(k, e, 0.0), {&flap});
+  double strike = -1;
+  for (int n = 1; n <= 10000; ++n) {  // 0.2 s
+    step(fb, ps, dt, n * dt);
+    if (strike < 0 && fb.contacts() > 0) strike = n * dt;
+  }
+  ASSERT_GT(strike, 0.0) << "the flap reaches the box";
+  EXPECT_EQ(fb.contacts(), 0u) << "ahead of the flap again";
+  const double omega = 0.5 * std::cos(0.5 * strike), r = 0.595, theta = std::sin(0.5 * strike);
+  const double vx = fb.body(0).v[0], vy = fb.body(0).v[1], speed = std::hypot(vx, vy);
+  EXPECT_NEAR(speed / (omega * r) - 1, e, 0.15 * e) << "v = (1 + e) Omega r";
+  EXPECT_NEAR(std::atan2(-vx, vy), theta, 0.01) << "along the flap's normal (within 0.01 rad)";
 }
 
 TEST(BodyContact, RoundContainerHoldsADroppedBox) {
