@@ -29,6 +29,18 @@ CaseSpec dam_break_2d(const std::vector<std::pair<std::string, std::string>>& mo
 // Euler step every 40 steps.
 CaseSpec dam_break_3d() { return edited_case(source("cases/bench_dam_break_3d.toml"), {{"\ndp = 0.0085", "\ndp = 0.04"}}); }
 
+// A case on the device and on the CPU engine over 100 steps of the 2-D dam break.
+void expect_hundred_steps_match(const CaseSpec& c) {
+  const DeviceDiff d = compare_device<2>(c, DeviceKind::HostEngine, 100);
+  EXPECT_EQ(d.cpu_particles, d.device_particles);
+  EXPECT_NEAR(d.time_device, d.time_cpu, 1e-4 * d.time_cpu) << d;
+  EXPECT_GT(d.umax, 0.1) << d;
+  EXPECT_LT(d.pos, 1e-4) << d;
+  EXPECT_LT(d.vel, 1e-3) << d;
+  EXPECT_LT(d.rho, 2e-5) << d;
+  EXPECT_LT(d.p, 1e-3) << d;
+}
+
 TEST(DeviceEngine, OneStepOfTheDamBreakMatchesTheCpuEngine2d) {
   const DeviceDiff d = compare_device<2>(dam_break_2d(), DeviceKind::HostEngine, 1);
   EXPECT_EQ(d.cpu_particles, d.device_particles);
@@ -39,40 +51,11 @@ TEST(DeviceEngine, OneStepOfTheDamBreakMatchesTheCpuEngine2d) {
   EXPECT_LT(d.p, 1e-5) << d;
 }
 
-TEST(DeviceEngine, HundredStepsOfTheDamBreakMatchTheCpuEngine2d) {
-  const DeviceDiff d = compare_device<2>(dam_break_2d(), DeviceKind::HostEngine, 100);
-  EXPECT_EQ(d.cpu_particles, d.device_particles);
-  EXPECT_NEAR(d.time_device, d.time_cpu, 1e-4 * d.time_cpu) << d;
-  EXPECT_GT(d.umax, 0.1) << "the column has not started to fall: " << d;
-  EXPECT_LT(d.pos, 1e-4) << d;
-  EXPECT_LT(d.vel, 1e-3) << d;
-  EXPECT_LT(d.rho, 2e-5) << d;
-  EXPECT_LT(d.p, 1e-3) << d;
-}
+TEST(DeviceEngine, HundredStepsOfTheDamBreakMatchTheCpuEngine2d) { expect_hundred_steps_match(dam_break_2d()); }
 
 TEST(DeviceEngine, NoSlipAdamiWallsWithLaminarViscosityMatchTheCpuEngine2d) {
-  const CaseSpec c = dam_break_2d({{"viscosity = \"artificial\"", "viscosity = \"laminar\"\nkinematic_viscosity = 1e-3"},
-                                   {"slip = \"free_slip\"", "slip = \"no_slip\""}});
-  const DeviceDiff d = compare_device<2>(c, DeviceKind::HostEngine, 100);
-  EXPECT_EQ(d.cpu_particles, d.device_particles);
-  EXPECT_NEAR(d.time_device, d.time_cpu, 1e-4 * d.time_cpu) << d;
-  EXPECT_LT(d.pos, 1e-4) << d;
-  EXPECT_LT(d.vel, 1e-3) << d;
-  EXPECT_LT(d.rho, 2e-5) << d;
-  EXPECT_LT(d.p, 1e-3) << d;
-}
-
-// The other pair terms, walls and integrator the device runs, each against the CPU engine over
-// 100 steps of the 2-D dam break.
-void expect_hundred_steps_match(const CaseSpec& c) {
-  const DeviceDiff d = compare_device<2>(c, DeviceKind::HostEngine, 100);
-  EXPECT_EQ(d.cpu_particles, d.device_particles);
-  EXPECT_NEAR(d.time_device, d.time_cpu, 1e-4 * d.time_cpu) << d;
-  EXPECT_GT(d.umax, 0.1) << d;
-  EXPECT_LT(d.pos, 1e-4) << d;
-  EXPECT_LT(d.vel, 1e-3) << d;
-  EXPECT_LT(d.rho, 2e-5) << d;
-  EXPECT_LT(d.p, 1e-3) << d;
+  expect_hundred_steps_match(dam_break_2d({{"viscosity = \"artificial\"", "viscosity = \"laminar\"\nkinematic_viscosity = 1e-3"},
+                                           {"slip = \"free_slip\"", "slip = \"no_slip\""}}));
 }
 
 TEST(DeviceEngine, RiemannSphMatchesTheCpuEngine2d) {
@@ -163,6 +146,46 @@ TEST(DeviceEngine, ARunWritesTheProbesOfTheCpuEngine) {
     for (std::size_t j = 1; j < level[0][r].size(); ++j) dlevel = std::max(dlevel, std::fabs(level[0][r][j] - level[1][r][j]));
   std::printf("device engine run to 0.3 s: %zu probe rows, max level difference %.3g m\n", level[0].size(), dlevel);
   EXPECT_LT(dlevel, 1e-3);
+  fs::remove_all(base);
+}
+
+// A device run paused at --end-time and restarted from its checkpoint ends in the state of the
+// run that never stopped, bit for bit (the device sorts by cell and identity whatever order the
+// host hands it).
+TEST(DeviceEngine, ARestartedRunEndsAsTheUninterruptedOne) {
+  namespace fs = std::filesystem;
+  const fs::path base = fs::temp_directory_path() / ("seiche_device_restart_" + std::to_string(::getpid()));
+  const CaseSpec c = dam_break_2d({{"end_time = 1.4", "end_time = 0.06"}, {"checkpoint_interval = 0.1", "checkpoint_interval = 0.01"}});
+  auto options = [&](const std::string& dir) {
+    RunOptions o;
+    o.log = nullptr;
+    o.threads = 1;
+    o.output_dir = (base / dir).string();
+    o.device = DeviceKind::HostEngine;
+    return o;
+  };
+  Simulation<2> straight(c, options("straight"));
+  straight.run();
+  RunOptions first = options("paused");
+  first.end_time = 0.03;
+  Simulation<2>(c, first).run();
+  RunOptions second = options("paused");
+  second.restart = true;
+  Simulation<2> resumed(c, second);
+  resumed.run();
+  const ParticleSet<2>& a = straight.particles();
+  const ParticleSet<2>& b = resumed.particles();
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(straight.state().integrator.step, resumed.state().integrator.step);
+  std::unordered_map<std::uint32_t, std::size_t> at;
+  for (std::size_t j = 0; j < b.size(); ++j) at[b.id[j]] = j;
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::size_t j = at.at(a.id[i]);
+    for (int d = 0; d < 2; ++d) differ += a.pos[i][d] != b.pos[j][d] || a.vel[i][d] != b.vel[j][d];
+    differ += a.rho[i] != b.rho[j];
+  }
+  EXPECT_EQ(differ, 0u) << "values that differ after the restart";
   fs::remove_all(base);
 }
 

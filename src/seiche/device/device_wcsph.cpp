@@ -40,6 +40,30 @@ Refusal device_refusal(const CaseSpec& c, bool moving_walls, bool bodies, bool o
   return {};
 }
 
+namespace {
+
+// The engine's view of a particle set's arrays (the first n).
+template <int D>
+HostArrays<D> arrays_of(ParticleSet<D>& h, std::size_t n) {
+  HostArrays<D> a;
+  a.n = n;
+  a.pos = h.pos.data();
+  a.vel = h.vel.data();
+  a.vel_old = h.vel_old.data();
+  a.pos_old = h.pos_old.empty() ? nullptr : h.pos_old.data();
+  a.acc = h.acc.data();
+  a.rho = h.rho.data();
+  a.rho_old = h.rho_old.data();
+  a.p = h.p.data();
+  a.drho = h.drho.data();
+  a.mass = h.mass.data();
+  a.kind = h.kind.data();
+  a.id = h.id.data();
+  return a;
+}
+
+}  // namespace
+
 template <int D>
 std::unique_ptr<EngineBase<D>> make_host_engine(const EngineSettings<D>& s) {
   return std::make_unique<Engine<D, HostSpace>>(s);
@@ -77,20 +101,7 @@ void DeviceWcsph<D>::upload(const ParticleSet<D>& ps) {
     throw std::logic_error("DeviceWcsph::upload: the integrator's fields are not allocated (prepare_integrator)");
   ParticleSet<D>& h = host_;
   h = ps;  // a copy the engine reads; its arrays are the download's
-  HostArrays<D> a;
-  a.n = h.size();
-  a.pos = h.pos.data();
-  a.vel = h.vel.data();
-  a.vel_old = h.vel_old.data();
-  a.pos_old = h.pos_old.empty() ? nullptr : h.pos_old.data();
-  a.acc = h.acc.data();
-  a.rho = h.rho.data();
-  a.rho_old = h.rho_old.data();
-  a.p = h.p.data();
-  a.drho = h.drho.data();
-  a.mass = h.mass.data();
-  a.kind = h.kind.data();
-  a.id = h.id.data();
+  HostArrays<D> a = arrays_of(h, h.size());
   engine_->upload(a);
 }
 
@@ -130,20 +141,7 @@ void DeviceWcsph<D>::download(ParticleSet<D>& ps) {
   const std::size_t n = engine_->size();
   ParticleSet<D>& h = host_;
   std::vector<std::uint32_t> origin(n);
-  HostArrays<D> a;
-  a.n = n;
-  a.pos = h.pos.data();
-  a.vel = h.vel.data();
-  a.vel_old = h.vel_old.data();
-  a.pos_old = h.pos_old.empty() ? nullptr : h.pos_old.data();
-  a.acc = h.acc.data();
-  a.rho = h.rho.data();
-  a.rho_old = h.rho_old.data();
-  a.p = h.p.data();
-  a.drho = h.drho.data();
-  a.mass = h.mass.data();
-  a.kind = h.kind.data();
-  a.id = h.id.data();
+  HostArrays<D> a = arrays_of(h, n);
   a.origin = origin.data();
   engine_->download(a);  // into the first n of host_'s arrays, which are at least that long
   // The fields the device does not hold, from the set as last uploaded, in the device's order.

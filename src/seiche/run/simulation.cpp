@@ -356,6 +356,7 @@ double Simulation<D>::device_step() {
   rs_.time += dt;
   rs_.removed += device_->removed() - removed0;
   device_newer_ = true;
+  device_dt_ = dt;
   times_.integration += seconds_since(t0);
   return dt;
 }
@@ -370,6 +371,7 @@ void Simulation<D>::sync_from_device() {
   // takes the set again before the next step.
   sort_particles();
   device_live_ = false;
+  check_state(device_dt_);  // a device run's state is looked at when it comes back
   times_.output += seconds_since(t0);
 }
 

@@ -176,6 +176,7 @@ class Simulation {
   // step) and whether its state is newer than ps_ (downloaded before an output reads ps_).
   std::unique_ptr<device::DeviceWcsph<D>> device_;
   bool device_live_ = false, device_newer_ = false;
+  double device_dt_ = 0;  // the last step's
   std::vector<std::uint32_t> out_perm_;
 };
 
