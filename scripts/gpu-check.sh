@@ -21,9 +21,10 @@ if [ "$mode" = stage ]; then
   cmake --build build/gpu -j"$(nproc)" --target seiche gpu_tests
   rm -rf .gpu && mkdir -p .gpu/bin .gpu/lib
   cp build/gpu/bin/seiche build/gpu/tests/gpu_tests .gpu/bin/
-  # The libraries outside the C and C++ runtimes (which any newer image carries).
+  # The libraries outside the C runtime (which any newer image carries); the C++ runtime of this
+  # compiler goes along, in case the image's is older.
   for b in .gpu/bin/*; do ldd "$b"; done | awk '/=> \// {print $3}' | sort -u |
-    grep -vE '/(libc|libm|libstdc\+\+|libgcc_s|libpthread|libdl|librt|ld-linux[^/]*)\.so' |
+    grep -vE '/(libc|libm|libpthread|libdl|librt|ld-linux[^/]*)\.so' |
     while read -r lib; do cp -L "$lib" .gpu/lib/; done
   du -sh .gpu
   exit 0
