@@ -29,9 +29,10 @@ CaseSpec dam_break_2d(const std::vector<std::pair<std::string, std::string>>& mo
 // Euler step every 40 steps.
 CaseSpec dam_break_3d() { return edited_case(source("cases/bench_dam_break_3d.toml"), {{"\ndp = 0.0085", "\ndp = 0.04"}}); }
 
-// A case on the device and on the CPU engine over 100 steps of the 2-D dam break.
+// A case on the device and on the CPU engine over 100 steps of a dam break.
+template <int D = 2>
 void expect_hundred_steps_match(const CaseSpec& c) {
-  const DeviceDiff d = compare_device<2>(c, DeviceKind::HostEngine, 100);
+  const DeviceDiff d = compare_device<D>(c, DeviceKind::HostEngine, 100);
   EXPECT_EQ(d.cpu_particles, d.device_particles);
   EXPECT_NEAR(d.time_device, d.time_cpu, 1e-4 * d.time_cpu) << d;
   EXPECT_GT(d.umax, 0.1) << d;
@@ -79,14 +80,7 @@ TEST(DeviceEngine, DynamicWallsAndTheLeapfrogMatchTheCpuEngine2d) {
 }
 
 TEST(DeviceEngine, HundredStepsOfTheDamBreakMatchTheCpuEngine3d) {  // three of them Euler steps
-  const DeviceDiff d = compare_device<3>(dam_break_3d(), DeviceKind::HostEngine, 100);
-  EXPECT_EQ(d.cpu_particles, d.device_particles);
-  EXPECT_NEAR(d.time_device, d.time_cpu, 1e-4 * d.time_cpu) << d;
-  EXPECT_GT(d.umax, 0.1) << d;
-  EXPECT_LT(d.pos, 1e-4) << d;
-  EXPECT_LT(d.vel, 1e-3) << d;
-  EXPECT_LT(d.rho, 2e-5) << d;
-  EXPECT_LT(d.p, 1e-3) << d;
+  expect_hundred_steps_match<3>(dam_break_3d());
 }
 
 }  // namespace
