@@ -1,16 +1,11 @@
 #pragma once
-// Contact between floating bodies, and between a body and the walls ([contact]). Bullet
+// Contact between floating bodies, and between a body and the fixed walls ([contact]). Bullet
 // (Debian's libbullet-dev; its collision detection only) finds where the shapes overlap: a body is
 // the convex hull of its particles grown by dp/2 (its written surface; a concave body is taken as
-// its hull), a wall block its own shape (a box, the slabs of a hollow box, a disc, a sphere, a
-// cylinder; a mesh's or a bed's surface as a triangle mesh, a 2-D bed's profile as strips along
-// z, a round container's or a pipe's surfaces too; against those a body is its faceted twin, the hull grown by dp/2 with sharp edges, whose
-// faces Bullet clips against each triangle); Bullet's broadphase and its GJK/EPA (or that
-// clipping) give each contact's point, normal and depth. A wall block with prescribed motion is
-// carried by its motion to where its particles are at each evaluation, and the contact's dashpot
-// and friction take the velocity of its point, v + omega x r. The force law is ours, the soft
-// contact of discrete-element models (Cundall & Strack 1979): along the normal F_n = k delta -
-// c_n v_n, never pulling, c_n = 2 zeta sqrt(k m) with
+// its hull), a fixed wall block its own shape (a box, the slabs of a hollow box, a disc, a
+// sphere, a cylinder); Bullet's broadphase and its GJK/EPA give each contact's point, normal and
+// depth. The force law is ours, the soft contact of discrete-element models (Cundall & Strack
+// 1979): along the normal F_n = k delta - c_n v_n, never pulling, c_n = 2 zeta sqrt(k m) with
 // zeta from the restitution e (zeta = -ln e / sqrt(pi^2 + ln^2 e)) and m the pair's reduced mass;
 // across it Coulomb's friction mu F_n against the sliding, below sliding the same dashpot. The
 // stiffness is per contact point (a face on a face touches at up to four); the contact's period
@@ -43,14 +38,14 @@ class BodyContact {
   BodyContact& operator=(const BodyContact&) = delete;
 
   // The shapes: each body's hull from its particles in ps (its frame the world's at the start),
-  // each wall block's (walls[k] a wall block that does not float, as written at t = 0; one with
-  // prescribed motion, its `motion`, moves with it). Throws std::invalid_argument, naming the
-  // block, for a mesh block in 2-D (the case reader takes meshes in 3-D only).
+  // each fixed wall block's (walls[k] a wall block that neither moves nor floats). Throws
+  // std::invalid_argument for a wall block whose shape takes no contact yet (a mesh, a bed, a
+  // hollow disc, sphere or cylinder).
   void setup(const ContactSpec& spec, const std::vector<BodyState>& bodies, const ParticleSet<D>& ps,
              const std::vector<const GeometryBlock*>& walls, double dp);
   // Adds the contact forces on each body and their moments about its centre to F and T, at the
-  // bodies' present positions and velocities and the moving walls' places and velocities at time t.
-  void add_forces(const std::vector<BodyState>& bodies, double t, std::vector<std::array<double, 3>>& F,
+  // bodies' present positions and velocities.
+  void add_forces(const std::vector<BodyState>& bodies, std::vector<std::array<double, 3>>& F,
                   std::vector<std::array<double, 3>>& T);
   // The contact points found at the last evaluation (overlapping pairs of points).
   std::size_t contacts() const;

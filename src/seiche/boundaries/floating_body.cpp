@@ -213,7 +213,7 @@ void FloatingBodies<D>::gather_forces(const ParticleSet<D>& ps, const std::vecto
 }
 
 template <int D>
-void FloatingBodies<D>::advance(double dt, double t) {
+void FloatingBodies<D>::advance(double dt) {
   // The loads: the fluid's, gravity, and the springs' at their points.
   std::vector<Eigen::Vector3d> F(bodies_.size()), T(bodies_.size());
   for (std::size_t k = 0; k < bodies_.size(); ++k) {
@@ -232,7 +232,7 @@ void FloatingBodies<D>::advance(double dt, double t) {
   }
   if (contact_) {
     std::vector<std::array<double, 3>> cf(bodies_.size(), {0, 0, 0}), ct(bodies_.size(), {0, 0, 0});
-    contact_->add_forces(bodies_, t, cf, ct);
+    contact_->add_forces(bodies_, cf, ct);
     for (std::size_t k = 0; k < bodies_.size(); ++k) {
       F[k] += Eigen::Vector3d(cf[k][0], cf[k][1], cf[k][2]);
       T[k] += Eigen::Vector3d(ct[k][0], ct[k][1], ct[k][2]);

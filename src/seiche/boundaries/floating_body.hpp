@@ -92,12 +92,11 @@ class FloatingBodies {
   // Sums the per-particle forces (in particle order, whatever the thread count) into each body's
   // force and torque.
   void gather_forces(const ParticleSet<D>& ps, const std::vector<Vec<D>>& particle_force);
-  // Advances velocity and angular velocity over dt under the last forces, gravity, the springs and
-  // the contacts; t is the time the bodies are at (where the moving walls are, for contact).
-  void advance(double dt, double t = 0);
+  // Advances velocity and angular velocity over dt under the last forces and gravity.
+  void advance(double dt);
 
-  // Contact between the bodies and with the wall blocks, fixed or moving (boundaries/body_contact.hpp),
-  // after setup; throws std::invalid_argument for a wall shape that takes none.
+  // Contact between the bodies and with the fixed wall blocks (boundaries/body_contact.hpp), after
+  // setup; throws std::invalid_argument for a wall shape that takes none.
   void set_contact(const ContactSpec& spec, const std::vector<const GeometryBlock*>& walls, double dp, const ParticleSet<D>& ps);
   // The contact points at the last advance.
   std::size_t contacts() const;

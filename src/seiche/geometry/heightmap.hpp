@@ -38,10 +38,6 @@ class HeightMap {
   double z_max() const { return z_max_; }
   bool profile() const { return ys_.empty(); }
   std::size_t points() const { return z_.size(); }
-  // The data's points: their x (and y) and the height at point (i, j) (j = 0 for a profile).
-  const std::vector<double>& xs() const { return xs_; }
-  const std::vector<double>& ys() const { return ys_; }
-  double node(std::size_t i, std::size_t j) const { return z_[j * xs_.size() + i]; }
 
  private:
   std::vector<double> xs_, ys_, z_;  // z_[j * nx + i]

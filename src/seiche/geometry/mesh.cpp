@@ -211,26 +211,4 @@ void TriangleMesh::bounds(double lo[3], double hi[3]) const {
   }
 }
 
-void TriangleMesh::triangle_list(std::vector<std::array<double, 3>>& points,
-                                 std::vector<std::array<std::size_t, 3>>& triangles) const {
-  const Mesh& m = impl_->mesh;
-  points.clear();
-  triangles.clear();
-  points.reserve(m.number_of_vertices());
-  triangles.reserve(m.number_of_faces());
-  std::vector<std::size_t> index(m.num_vertices(), 0);  // vertex index (with any removed ones) -> position in points
-  for (Mesh::Vertex_index v : m.vertices()) {
-    const Point& p = m.point(v);
-    index[static_cast<std::size_t>(v.idx())] = points.size();
-    points.push_back({p.x(), p.y(), p.z()});
-  }
-  for (Mesh::Face_index f : m.faces()) {
-    std::array<std::size_t, 3> t{};
-    std::size_t k = 0;
-    for (Mesh::Vertex_index v : CGAL::vertices_around_face(m.halfedge(f), m))
-      if (k < 3) t[k++] = index[static_cast<std::size_t>(v.idx())];
-    triangles.push_back(t);
-  }
-}
-
 }  // namespace seiche

@@ -7,12 +7,10 @@
 // Side_of_triangle_mesh for inside tests (Debian's libcgal-dev). This header does not include
 // CGAL: the mesh is behind a pointer.
 
-#include <array>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 namespace seiche {
 
@@ -44,9 +42,6 @@ class TriangleMesh {
   double area() const;          // m^2
   std::size_t triangles() const;
   void bounds(double lo[3], double hi[3]) const;
-  // The surface as transformed: its corners (m) and each triangle's three corners (indices into
-  // points, counter-clockwise seen from outside).
-  void triangle_list(std::vector<std::array<double, 3>>& points, std::vector<std::array<std::size_t, 3>>& triangles) const;
   std::uint64_t file_digest() const { return digest_; }  // XXH3-64 of the file's bytes
   bool repaired() const { return repaired_; }            // its normals were reversed or its soup oriented
 

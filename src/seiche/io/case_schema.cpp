@@ -410,7 +410,7 @@ std::vector<KeySpec> make_schema() {
                   "1 + D more numbers per particle (2 + D with Verlet)."), false), &CaseSpec::compensated_sums));
   // [contact]
   s.push_back(lands_at<CaseSpec>(at_most(positive(key("contact.stiffness", VT::Real, "", "N/m (2-D: N/m per m)",
-                  "Contact between floating bodies and with the wall blocks, fixed or moving (boundaries/body_contact.hpp): the "
+                  "Contact between floating bodies and with the fixed wall blocks (boundaries/body_contact.hpp): the "
                   "[contact] table turns it on. Stiffness k of the normal spring per contact point, F_n = k delta - c_n "
                   "v_n; the contact's period 2 pi sqrt(m / k) should span twenty time steps or more (seiche check prints "
                   "it). Bullet finds the contacts.")), 1e15), [](CaseSpec& c) -> auto& { return c.contact.stiffness; }));

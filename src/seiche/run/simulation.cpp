@@ -590,10 +590,10 @@ void Simulation<D>::setup_bodies() {
   } catch (const std::invalid_argument& e) {
     throw InputError(spec_.place_of(fmt::format("geometry[{}].body", groups[0])), e.what());
   }
-  if (spec_.contact.on) {  // the wall blocks' shapes, fixed or on a prescribed path (not the floating ones)
+  if (spec_.contact.on) {  // the fixed wall blocks' shapes: neither moving nor floating
     std::vector<const GeometryBlock*> walls;
     for (const GeometryBlock& g : spec_.geometry)
-      if (g.kind == BlockKind::Wall && !g.body.floating) walls.push_back(&g);
+      if (g.kind == BlockKind::Wall && !g.body.floating && g.motion.kind == MotionKind::None) walls.push_back(&g);
     try {
       bodies_.set_contact(spec_.contact, walls, spec_.dp, ps_);
     } catch (const std::invalid_argument& e) {
@@ -737,7 +737,7 @@ double Simulation<D>::step() {
   rs_.time += dt;
   for (std::size_t g = 0; g < paddle_v_.size(); ++g) rs_.paddles[g] += paddle_v_[g] * dt;
   times_.integration += seconds_since(t0) - (times_.pairs + times_.boundary + times_.integration - inside0);
-  bodies_.advance(dt, rs_.time);  // floating bodies: velocities from the forces of the step's last evaluation (contact at the new time)
+  bodies_.advance(dt);  // floating bodies: velocities from the forces of the step's last evaluation
   if (wcsph) {
     ScopedTimer timer(&times_.pairs);
     wcsph->end_step(cells_, ps_, dt);  // k-epsilon's k and eps
